@@ -1,0 +1,79 @@
+# SPDX-License-Identifier: MIT
+cmake_minimum_required(VERSION 3.20)
+project(sliverkit VERSION 0.1 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+# Exactness contract (DESIGN.md): geometry is compiled with strict IEEE semantics.
+# -frounding-math keeps the compiler from folding across rounding-mode changes
+# (interval arithmetic), -ffp-contract=off forbids fused multiply-add contraction.
+# Never -ffast-math.
+add_compile_options(-frounding-math -ffp-contract=off -Wall -Wextra)
+
+find_package(CGAL REQUIRED)
+find_package(Boost REQUIRED)
+find_package(PkgConfig REQUIRED)
+find_path(GMP_INCLUDE_DIR gmpxx.h REQUIRED)
+find_library(GMP_LIBRARY gmp REQUIRED)
+find_library(GMPXX_LIBRARY gmpxx REQUIRED)
+find_path(MPFR_INCLUDE_DIR mpfr.h REQUIRED)
+find_library(MPFR_LIBRARY mpfr REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+
+execute_process(COMMAND git -C ${CMAKE_SOURCE_DIR} rev-parse --short HEAD
+                OUTPUT_VARIABLE SLIVERKIT_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE
+                ERROR_QUIET)
+if(NOT SLIVERKIT_GIT_REVISION)
+  set(SLIVERKIT_GIT_REVISION unknown)
+endif()
+
+# ---- the library: one static library, sources by directory (src/<area>/*.cpp) ----
+file(GLOB SLIVERKIT_LIB_SOURCES CONFIGURE_DEPENDS
+     ${CMAKE_SOURCE_DIR}/src/geometry/*.cpp
+     ${CMAKE_SOURCE_DIR}/src/constants/*.cpp
+     ${CMAKE_SOURCE_DIR}/src/io/*.cpp)
+add_library(sliverkit_core STATIC ${SLIVERKIT_LIB_SOURCES})
+target_include_directories(sliverkit_core PUBLIC ${CMAKE_SOURCE_DIR}/src
+                           ${GMP_INCLUDE_DIR} ${MPFR_INCLUDE_DIR})
+target_link_libraries(sliverkit_core PUBLIC ${MPFR_LIBRARY} ${GMPXX_LIBRARY} ${GMP_LIBRARY}
+                      nlohmann_json::nlohmann_json Boost::boost)
+target_compile_definitions(sliverkit_core PUBLIC
+                           SLIVERKIT_GIT_REVISION="${SLIVERKIT_GIT_REVISION}")
+
+# ---- CGAL-backed parts (kept in few translation units: heavy headers) ----
+file(GLOB SLIVERKIT_CGAL_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/triangulation/*.cpp)
+if(SLIVERKIT_CGAL_SOURCES)
+  add_library(sliverkit_cgal STATIC ${SLIVERKIT_CGAL_SOURCES})
+  target_link_libraries(sliverkit_cgal PUBLIC sliverkit_core CGAL::CGAL)
+endif()
+
+# ---- the command: every src/cli/cmd_*.cpp registers one subcommand ----
+file(GLOB SLIVERKIT_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)
+add_executable(sliverkit ${SLIVERKIT_CLI_SOURCES})
+target_link_libraries(sliverkit PRIVATE sliverkit_core CLI11::CLI11)
+if(TARGET sliverkit_cgal)
+  target_link_libraries(sliverkit PRIVATE sliverkit_cgal)
+endif()
+
+# ---- benchmarks (experiments/, never run by the tests) ----
+file(GLOB SLIVERKIT_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/experiments/bench_*.cpp)
+foreach(src ${SLIVERKIT_BENCH_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE sliverkit_core CGAL::CGAL)
+endforeach()
+
+# ---- tests ----
+enable_testing()
+add_subdirectory(tests)

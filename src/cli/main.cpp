@@ -1,0 +1,86 @@
+// SPDX-License-Identifier: MIT
+// The `sliverkit` command: dispatches to the registered subcommands (command.hpp).
+#include "cli/command.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+namespace sliverkit::cli {
+
+std::vector<CommandSpec>& command_registry() {
+  static std::vector<CommandSpec> registry;
+  return registry;
+}
+
+void write_file_atomically(const std::string& path, const std::string& content) {
+  namespace fs = std::filesystem;
+  const fs::path target(path);
+  if (target.has_parent_path()) {
+    std::error_code ec;
+    fs::create_directories(target.parent_path(), ec);
+    if (ec) throw InputError("cannot create directory " + target.parent_path().string());
+  }
+  const fs::path tmp = target.string() + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw InputError("cannot write " + tmp.string());
+    out << content;
+    out.flush();
+    if (!out) {
+      std::error_code ec;
+      fs::remove(tmp, ec);
+      throw InputError("write failed for " + tmp.string());
+    }
+  }
+  std::error_code ec;
+  fs::rename(tmp, target, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    throw InputError("cannot rename " + tmp.string() + " to " + path);
+  }
+}
+
+}  // namespace sliverkit::cli
+
+int main(int argc, char** argv) {
+  using namespace sliverkit::cli;
+  CLI::App app{"sliverkit: exact-arithmetic verification kit for sliver exudation "
+               "(Cheng, Dey, Edelsbrunner, Facello, Teng; Edelsbrunner, Guoy)"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("sliverkit 0.1 (") + SLIVERKIT_GIT_REVISION + ")");
+  auto& registry = command_registry();
+  std::sort(registry.begin(), registry.end(),
+            [](const CommandSpec& a, const CommandSpec& b) { return a.name < b.name; });
+  std::vector<std::pair<CLI::App*, std::function<int()>>> actions;
+  for (auto& spec : registry) {
+    CLI::App* sub = app.add_subcommand(spec.name, spec.summary);
+    actions.emplace_back(sub, spec.setup(*sub));
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "sliverkit: error: " << e.what() << "\n";
+    return 2;
+  }
+  try {
+    for (auto& [sub, action] : actions)
+      if (sub->parsed()) return action();
+  } catch (const InputError& e) {
+    std::cerr << "sliverkit: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "sliverkit: internal error: " << e.what() << "\n";
+    return 3;
+  }
+  return 0;
+}

@@ -1,0 +1,31 @@
+# SPDX-License-Identifier: MIT
+find_package(Catch2 REQUIRED)
+find_package(rapidcheck REQUIRED)
+include(Catch)
+
+add_library(sliverkit_test_main OBJECT test_main.cpp)
+target_link_libraries(sliverkit_test_main PUBLIC Catch2::Catch2)
+
+# One test executable per area (tests/<area>/*.cpp), so the two cores build them in
+# parallel and CGAL-heavy checks stay in their own translation units.
+file(GLOB AREAS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(area ${AREAS})
+  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${area})
+    file(GLOB area_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
+    if(area_sources)
+      add_executable(test_${area} ${area_sources} $<TARGET_OBJECTS:sliverkit_test_main>)
+      target_include_directories(test_${area} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+      target_link_libraries(test_${area} PRIVATE sliverkit_core Catch2::Catch2 rapidcheck
+                            CGAL::CGAL)
+      if(TARGET sliverkit_cgal)
+        target_link_libraries(test_${area} PRIVATE sliverkit_cgal)
+      endif()
+      catch_discover_tests(test_${area} TEST_PREFIX "${area}: ")
+    endif()
+    file(GLOB area_scripts CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.sh)
+    foreach(script ${area_scripts})
+      get_filename_component(sname ${script} NAME_WE)
+      add_test(NAME "${area}: ${sname}" COMMAND bash ${script} $<TARGET_FILE:sliverkit>)
+    endforeach()
+  endif()
+endforeach()
