@@ -40,8 +40,18 @@ class ConfigurationSampler {
       case ConfigurationKind::general:
         for (auto& x : v) x = point_in_box();
         break;
+      case ConfigurationKind::coplanar: {
+        // Exactly coplanar doubles on a tilted plane z = d - a x - b y (small integers a, b;
+        // x, y on a 2^-24 grid, so z is exact), where the plain-double determinant rounds.
+        const double a = uniform_int(-3, 3), b = uniform_int(1, 3), d = uniform_int(0, 2);
+        for (auto& x : v) {
+          const double px = std::ldexp(uniform_int(0, 1 << 24), -24);
+          const double py = std::ldexp(uniform_int(0, 1 << 24), -24);
+          x = {px, py, d - a * px - b * py};
+        }
+        break;
+      }
       case ConfigurationKind::sliver:
-      case ConfigurationKind::coplanar:
       case ConfigurationKind::cap: {
         // Points on the plane z = z0 (exactly coplanar in doubles), then one lifted by 2^-k.
         const double z0 = uniform(0.25, 0.75);
@@ -52,10 +62,8 @@ class ConfigurationSampler {
           const double ang = kind == ConfigurationKind::cap ? a : (i * M_PI / 2 + uniform(-0.3, 0.3));
           v[i] = {0.5 + rad * std::cos(ang), 0.5 + rad * std::sin(ang), z0};
         }
-        if (kind != ConfigurationKind::coplanar) {
-          const int k = uniform_int(8, 45);
-          v[3].z += std::ldexp(uniform_int(0, 1) ? 1.0 : -1.0, -k);
-        }
+        const int k = uniform_int(8, 45);
+        v[3].z += std::ldexp(uniform_int(0, 1) ? 1.0 : -1.0, -k);
         break;
       }
     }
