@@ -4,7 +4,7 @@
 # exactly; bad input gives one line on stderr naming the problem, exit code 2, no output
 # file; output is deterministic.  Usage: test_cli.sh /path/to/sliverkit
 set -u
-sk=$1
+sk=$(realpath "$1")
 fail=0
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
