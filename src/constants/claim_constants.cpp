@@ -24,32 +24,36 @@ mpq_class qfrac(long n, long d) {
 Interval point_lo(const Interval& x) { return Interval::from_bounds(x.lo(), x.lo(), x.prec()); }
 Interval point_hi(const Interval& x) { return Interval::from_bounds(x.hi(), x.hi(), x.prec()); }
 
-// atan(x)/x for x >= 0 (decreasing in x, value 1 at 0).  For tiny x the enclosure
-// [1 - x^2/3, 1] (alternating Taylor series) avoids dividing by an x that may underflow.
+// atan(x)/x for x >= 0 (decreasing in x, value 1 at 0), as the hull of its values at
+// the end points.  Only if x underflowed to 0 (x < 2^(emin), i.e. rho0 in the hundreds)
+// is the series enclosure [1 - x^2/3, 1] used; its width is then far below 10^-100000.
 Interval atan_over_x(const Interval& x) {
   const mpfr_prec_t p = x.prec();
   if (mpfr_sgn(x.lo()) < 0) throw std::domain_error("atan_over_x: negative argument");
-  if (mpfr_cmp_d(x.hi(), std::ldexp(1.0, -64)) < 0) {
+  if (mpfr_zero_p(x.lo())) {
+    if (mpfr_cmp_d(x.hi(), std::ldexp(1.0, -64)) > 0)
+      throw std::domain_error("atan_over_x: argument may be 0");
     Interval one = Interval::from_long(1, p);
     Interval bound = one - sqr(point_hi(x)) / 3;
     return Interval::from_bounds(bound.lo(), one.hi(), p);
   }
-  if (x.contains_zero()) throw std::domain_error("atan_over_x: argument may be 0");
   const Interval a = point_lo(x), b = point_hi(x);
   return hull(atan(a) / a, atan(b) / b);
 }
 
-// sin(y)/y for 0 <= y < pi (decreasing), [1 - y^2/6, 1] for tiny y.
+// sin(y)/y for 0 <= y <= 3 (decreasing), likewise; series [1 - y^2/6, 1] only after
+// underflow.
 Interval sin_over_x(const Interval& y) {
   const mpfr_prec_t p = y.prec();
-  if (mpfr_sgn(y.lo()) < 0) throw std::domain_error("sin_over_x: negative argument");
-  if (mpfr_cmp_d(y.hi(), std::ldexp(1.0, -64)) < 0) {
+  if (mpfr_sgn(y.lo()) < 0 || mpfr_cmp_d(y.hi(), 3.0) > 0)
+    throw std::domain_error("sin_over_x: argument outside [0, 3]");
+  if (mpfr_zero_p(y.lo())) {
+    if (mpfr_cmp_d(y.hi(), std::ldexp(1.0, -64)) > 0)
+      throw std::domain_error("sin_over_x: argument may be 0");
     Interval one = Interval::from_long(1, p);
     Interval bound = one - sqr(point_hi(y)) / 6;
     return Interval::from_bounds(bound.lo(), one.hi(), p);
   }
-  if (y.contains_zero() || mpfr_cmp_d(y.hi(), 3.0) > 0)
-    throw std::domain_error("sin_over_x: argument outside (0, 3]");
   const Interval a = point_lo(y), b = point_hi(y);
   return hull(sin(a) / a, sin(b) / b);
 }
