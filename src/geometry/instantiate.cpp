@@ -3,6 +3,7 @@
 // so a template error in any of them is caught when the library builds.
 #include "geometry/apex.hpp"
 #include "geometry/existence_interval.hpp"
+#include "geometry/tetrahedron_evaluation.hpp"
 #include "quality/tetra_quality.hpp"
 
 namespace sliverkit::geometry {
@@ -36,3 +37,10 @@ template Outcome<TetraQuality<double>> tetra_quality(const std::array<Vec3<doubl
 template Outcome<TetraQuality<geometry::Interval>> tetra_quality(
     const std::array<Vec3<geometry::Interval>, 4>&);
 }  // namespace sliverkit::quality
+
+namespace sliverkit::geometry {
+template Outcome<TetrahedronEvaluation<Exact>> evaluate_tetrahedron(
+    const std::array<WeightedPoint<Exact>, 4>&, const std::vector<WeightedPoint<Exact>>&, const Exact&);
+template Outcome<TetrahedronEvaluation<double>> evaluate_tetrahedron(
+    const std::array<WeightedPoint<double>, 4>&, const std::vector<WeightedPoint<double>>&, const double&);
+}  // namespace sliverkit::geometry
