@@ -1,0 +1,299 @@
+// SPDX-License-Identifier: MIT
+#include "claims/runner.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+namespace sliverkit::claims {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+/// A supremum within 0.1% of 1 counts as tight.
+constexpr double kTightLog10 = -0.000435;
+
+std::uint64_t mix(std::uint64_t seed, std::uint64_t a, std::uint64_t b) {
+  Rng r(seed ^ (a * 0x100000001B3ull) ^ (b * 0xC2B2AE3D27D4EB4Full));
+  r.next();
+  return r.next();
+}
+
+bool evaluate_safely(const ClaimCheck& check, const Configuration& cf, const Context& ctx,
+                     std::vector<StepOutcome>& out) {
+  if (!check.check_hypotheses(cf, ctx).empty()) return false;
+  out.assign(check.steps.size(), StepOutcome{});
+  check.evaluate(cf, ctx, out);
+  return true;
+}
+
+std::vector<Exact> simpler_candidates(const Exact& x) {
+  std::vector<Exact> c{Exact(0)};
+  const double d = x.get_d();
+  if (!std::isfinite(d)) return c;
+  for (int j = 0; j <= 24; j += 1) {
+    const double s = std::ldexp(1.0, j);
+    Exact q(static_cast<long>(std::llround(d * s)));
+    q /= Exact(s);
+    if (q != x) c.push_back(q);
+  }
+  return c;
+}
+
+/// Complexity of a rational: bits of numerator and denominator.
+size_t bits(const Exact& q) {
+  return mpz_sizeinbase(q.get_num_mpz_t(), 2) + mpz_sizeinbase(q.get_den_mpz_t(), 2);
+}
+
+}  // namespace
+
+Configuration shrink_counterexample(const ClaimCheck& check, const Context& ctx, Configuration cf, int step) {
+  std::vector<StepOutcome> out;
+  const auto still_violates = [&](const Configuration& c) {
+    try {
+      return evaluate_safely(check, c, ctx, out) && out[step].verdict == Verdict::violated;
+    } catch (const std::exception&) {
+      return false;
+    }
+  };
+  for (int pass = 0; pass < 3; ++pass) {
+    bool changed = false;
+    std::vector<Exact*> slots;
+    for (auto* list : {&cf.points, &cf.others})
+      for (auto& w : *list) slots.insert(slots.end(), {&w.point.x, &w.point.y, &w.point.z, &w.weight});
+    for (Exact* s : slots) {
+      const Exact orig = *s;
+      for (const Exact& cand : simpler_candidates(orig)) {
+        if (bits(cand) >= bits(orig)) continue;
+        *s = cand;
+        if (still_violates(cf)) {
+          changed = true;
+          break;
+        }
+        *s = orig;
+      }
+    }
+    if (!changed) break;
+  }
+  return cf;
+}
+
+ClaimRun run_claim(const ClaimCheck& check, const std::vector<Context>& grid, long samples_per_point,
+                   std::uint64_t seed, bool shrink) {
+  const auto t0 = std::chrono::steady_clock::now();
+  ClaimRun run;
+  run.check = &check;
+  run.steps.resize(check.steps.size());
+  std::vector<StepOutcome> out;
+  for (size_t g = 0; g < grid.size(); ++g) {
+    const Context& ctx = grid[g];
+    Rng rng(mix(seed, static_cast<std::uint64_t>(check.number), g));
+    for (long i = 0; i < samples_per_point; ++i) {
+      const Configuration cf = check.sample(rng, ctx);
+      if (!evaluate_safely(check, cf, ctx, out)) {
+        ++run.rejected;
+        continue;
+      }
+      ++run.samples;
+      for (size_t s = 0; s < out.size(); ++s) {
+        StepTally& t = run.steps[s];
+        switch (out[s].verdict) {
+          case Verdict::held: ++t.held; break;
+          case Verdict::violated: ++t.violated; break;
+          case Verdict::undecided: ++t.undecided; break;
+          case Verdict::not_applicable: ++t.not_applicable; break;
+        }
+        if (out[s].verdict != Verdict::not_applicable && out[s].log10_ratio > t.sup_log10_ratio) {
+          t.sup_log10_ratio = out[s].log10_ratio;
+          t.worst = cf;
+          t.sup_rho0 = ctx.rho0;
+          t.sup_omega0 = ctx.omega0;
+        }
+        if (out[s].verdict == Verdict::violated && !t.counterexample) {
+          t.counterexample = shrink ? shrink_counterexample(check, ctx, cf, static_cast<int>(s)) : cf;
+          t.cx_rho0 = ctx.rho0;
+          t.cx_omega0 = ctx.omega0;
+        }
+      }
+    }
+  }
+  run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return run;
+}
+
+std::string step_status(const StepSpec& spec, const StepTally& t) {
+  if (t.violated > 0) return "violated";
+  if (t.held == 0) return t.undecided > 0 ? "undecided" : "not_exercised";
+  if (spec.kind == StepKind::identity) return "identity_verified";
+  if (t.undecided > 0) return "undecided";
+  return t.sup_log10_ratio >= kTightLog10 ? "held" : "held_loose";
+}
+
+std::string claim_status(const ClaimCheck& check, const ClaimRun& run) {
+  bool any_violated = false, any_undecided = false, all_identity = true, any_tight = false, any = false;
+  for (size_t s = 0; s < check.steps.size(); ++s) {
+    if (check.steps[s].role != StepRole::conclusion) continue;
+    const std::string st = step_status(check.steps[s], run.steps[s]);
+    any = true;
+    if (st == "violated") any_violated = true;
+    if (st == "undecided") any_undecided = true;
+    if (check.steps[s].kind != StepKind::identity) all_identity = false;
+    if (st == "held" || st == "identity_verified") any_tight = true;
+  }
+  if (!any) return "not_exercised";
+  if (any_violated) return "violated";
+  if (any_undecided) return "undecided";
+  if (all_identity) return "identity_verified";
+  return any_tight ? "held" : "held_loose";
+}
+
+double claim_sup_log10_ratio(const ClaimCheck& check, const ClaimRun& run) {
+  double best = -kInf;
+  for (size_t s = 0; s < check.steps.size(); ++s)
+    if (check.steps[s].role == StepRole::conclusion) best = std::max(best, run.steps[s].sup_log10_ratio);
+  return best;
+}
+
+long claim_violations(const ClaimCheck& check, const ClaimRun& run) {
+  long v = 0;
+  for (size_t s = 0; s < check.steps.size(); ++s)
+    if (check.steps[s].role == StepRole::conclusion) v += run.steps[s].violated;
+  return v;
+}
+
+std::string format_ratio(double l) {
+  char buf[64];
+  if (l == -kInf) return "0";
+  if (l == kInf) return "inf";
+  if (l > -300 && l < 300) std::snprintf(buf, sizeof buf, "%.7g", std::pow(10.0, l));
+  else std::snprintf(buf, sizeof buf, "1e%.1f", l);
+  return buf;
+}
+
+// ---------------------------------------------------------------------------- search
+
+namespace {
+
+std::vector<double> encode(const Configuration& cf, const SearchLayout& lay, const Exact& omega0) {
+  std::vector<double> x;
+  for (int i = 0; i < lay.n_points; ++i) {
+    const auto& p = cf.points[i].point;
+    x.insert(x.end(), {p.x.get_d(), p.y.get_d(), p.z.get_d()});
+  }
+  if (lay.weighted) {
+    for (int i = 0; i < lay.n_points; ++i) {
+      Exact n2 = -1;
+      for (int j = 0; j < lay.n_points; ++j)
+        if (j != i) {
+          const Exact d2 = geometry::squared_distance(cf.points[i].point, cf.points[j].point);
+          if (n2 < 0 || d2 < n2) n2 = d2;
+        }
+      const Exact cap = omega0 * omega0 * n2;
+      x.push_back(sgn(cap) > 0 ? Exact(cf.points[i].weight / cap).get_d() : 0.0);
+    }
+  }
+  return x;
+}
+
+Configuration decode(const std::vector<double>& x, const SearchLayout& lay, const Exact& omega0) {
+  Configuration cf;
+  cf.points.resize(lay.n_points);
+  for (int i = 0; i < lay.n_points; ++i)
+    cf.points[i].point = {Exact(x[3 * i]), Exact(x[3 * i + 1]), Exact(x[3 * i + 2])};
+  if (lay.weighted) {
+    for (int i = 0; i < lay.n_points; ++i) {
+      Exact n2 = -1;
+      for (int j = 0; j < lay.n_points; ++j)
+        if (j != i) {
+          const Exact d2 = geometry::squared_distance(cf.points[i].point, cf.points[j].point);
+          if (n2 < 0 || d2 < n2) n2 = d2;
+        }
+      const double f = std::min(1.0, std::max(0.0, x[3 * lay.n_points + i]));
+      cf.points[i].weight = Exact(f) * omega0 * omega0 * n2;
+    }
+  }
+  return cf;
+}
+
+}  // namespace
+
+SearchResult search_bound(const ClaimCheck& check, const Context& ctx, int step, std::uint64_t seed,
+                          long iterations) {
+  SearchResult res;
+  res.step = step;
+  res.rho0 = ctx.rho0;
+  res.omega0 = ctx.omega0;
+  const SearchLayout& lay = check.layout;
+  if (!lay.searchable) return res;
+  Rng rng(mix(seed, 1000 + static_cast<std::uint64_t>(check.number), static_cast<std::uint64_t>(step)));
+  std::vector<StepOutcome> out;
+  const auto objective = [&](const Configuration& cf) {
+    ++res.evaluations;
+    try {
+      if (!evaluate_safely(check, cf, ctx, out)) return -kInf;
+    } catch (const std::exception&) {
+      return -kInf;
+    }
+    const auto& o = out[step];
+    if (o.verdict == Verdict::not_applicable || std::isnan(o.log10_ratio)) return -kInf;
+    return o.log10_ratio;
+  };
+  const int ncoord = 3 * lay.n_points;
+  const long restarts = std::max<long>(1, std::min<long>(8, iterations / 400));
+  const long per_restart = iterations / restarts;
+  for (long rs = 0; rs < restarts; ++rs) {
+    // Start: the best of a few samples of the claim's own (hard-case) sampler.
+    std::vector<double> x;
+    double f = -kInf;
+    for (int k = 0; k < 16; ++k) {
+      Configuration cf = check.sample(rng, ctx);
+      if (static_cast<int>(cf.points.size()) != lay.n_points) continue;
+      const auto y = encode(cf, lay, ctx.omega0);
+      const double fy = objective(decode(y, lay, ctx.omega0));
+      if (x.empty() || fy > f) {
+        x = y;
+        f = fy;
+      }
+    }
+    if (x.empty()) continue;
+    double scale = 0.05;
+    int fails = 0;
+    for (long it = 0; it < per_restart; ++it) {
+      std::vector<double> y = x;
+      const int mode = rng.uniform_int(0, 3);
+      if (mode == 0) {
+        for (int i = 0; i < ncoord; ++i) y[i] += scale * rng.normal();
+      } else if (mode <= 2) {
+        const int i = rng.uniform_int(0, static_cast<int>(y.size()) - 1);
+        y[i] += scale * rng.normal();
+      } else if (lay.weighted) {
+        const int i = ncoord + rng.uniform_int(0, lay.n_points - 1);
+        y[i] = rng.coin() ? (rng.coin() ? 0.0 : 1.0) : y[i] + scale * rng.normal();
+      } else {
+        const int i = rng.uniform_int(0, ncoord - 1);
+        y[i] += 10 * scale * rng.normal();
+      }
+      const double fy = objective(decode(y, lay, ctx.omega0));
+      if (fy >= f && std::isfinite(fy)) {
+        if (fy > f) fails = 0;
+        x = y;
+        f = fy;
+      } else if (++fails > 60) {
+        scale *= 0.5;
+        fails = 0;
+        if (scale < 1e-10) scale = 0.05;
+      }
+    }
+    if (f > res.best_log10_ratio || !res.best) {
+      res.best_log10_ratio = f;
+      res.best = decode(x, lay, ctx.omega0);
+    }
+  }
+  // The final candidate, evaluated exactly once more for its verdict.
+  if (res.best && evaluate_safely(check, *res.best, ctx, out)) {
+    res.verdict = out[step].verdict;
+    res.best_log10_ratio = out[step].log10_ratio;
+  }
+  return res;
+}
+
+}  // namespace sliverkit::claims
