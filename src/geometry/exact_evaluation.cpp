@@ -5,6 +5,7 @@
 // coordinates are integers in units of 2^E and weights integers in units of 2^(2E), so the
 // determinants and dot products are exact mpz polynomials and only the few final results are
 // turned into rationals.
+#include "geometry/integer_scaling.hpp"
 #include "geometry/tetrahedron_evaluation.hpp"
 
 #include <climits>
@@ -13,47 +14,6 @@
 
 namespace sliverkit::geometry {
 namespace {
-
-/// x = m 2^k with m odd (or x = 0); returns false for 0.
-bool decompose(double x, long& m, int& k) {
-  if (x == 0) return false;
-  int e;
-  const double f = std::frexp(x, &e);  // x = f 2^e, 0.5 <= |f| < 1
-  long mm = static_cast<long>(std::ldexp(f, 53));
-  int kk = e - 53;
-  const int tz = __builtin_ctzl(static_cast<unsigned long>(mm < 0 ? -mm : mm));
-  m = mm >> tz;
-  k = kk + tz;
-  return true;
-}
-
-struct Scaler {
-  int E = INT_MAX;
-  void coordinate(double x) {
-    long m;
-    int k;
-    if (decompose(x, m, k) && k < E) E = k;
-  }
-  void weight(double w) {
-    long m;
-    int k;
-    if (decompose(w, m, k)) {
-      const int half = k >= 0 ? k / 2 : -((-k + 1) / 2);  // floor(k / 2)
-      if (half < E) E = half;
-    }
-  }
-  /// x / 2^(unit_power * E) as an integer.
-  mpz_class integer(double x, int unit_power) const {
-    long m;
-    int k;
-    mpz_class z;
-    if (!decompose(x, m, k)) return z;
-    z = m;
-    const long shift = static_cast<long>(k) - static_cast<long>(unit_power) * E;
-    mpz_mul_2exp(z.get_mpz_t(), z.get_mpz_t(), static_cast<mp_bitcnt_t>(shift));
-    return z;
-  }
-};
 
 struct ZVec {
   mpz_class x, y, z;
@@ -85,7 +45,7 @@ Outcome<TetrahedronEvaluation<Exact>> evaluate_tetrahedron_exact(
     const std::array<WeightedPoint<double>, 4>& t, const std::vector<WeightedPoint<double>>& others,
     double omega0) {
   using R = Outcome<TetrahedronEvaluation<Exact>>;
-  Scaler sc;
+  IntegerScaling sc;
   const auto scan = [&](const WeightedPoint<double>& w) {
     if (!std::isfinite(w.point.x) || !std::isfinite(w.point.y) || !std::isfinite(w.point.z) ||
         !std::isfinite(w.weight))
@@ -97,7 +57,6 @@ Outcome<TetrahedronEvaluation<Exact>> evaluate_tetrahedron_exact(
   };
   for (const auto& w : t) scan(w);
   for (const auto& w : others) scan(w);
-  if (sc.E == INT_MAX) sc.E = 0;  // all zero
   const auto P = [&](const Vec3<double>& v) {
     return ZVec{sc.integer(v.x, 1), sc.integer(v.y, 1), sc.integer(v.z, 1)};
   };
@@ -114,7 +73,7 @@ Outcome<TetrahedronEvaluation<Exact>> evaluate_tetrahedron_exact(
                c1 * n1.z + c2 * n2.z + c3 * n3.z};
   const mpz_class nn = dot(n, n), Yn = dot(Y, n), det2 = det * det;
   const mpz_class P2 = sc.integer(t[0].weight, 2);
-  const long E = sc.E;
+  const long E = sc.exponent();
 
   TetrahedronEvaluation<Exact> ev;
   // Orthosphere: z = p + (Y + P2 n) / (2 det);  Z^2 = (|Y + P2 n|^2 - 4 det^2 P2) / (4 det^2).

@@ -1,0 +1,333 @@
+// SPDX-License-Identifier: MIT
+#include "triangulation/validate.hpp"
+
+#include "geometry/integer_scaling.hpp"
+#include "geometry/orthosphere.hpp"
+#include "quality/tetra_quality.hpp"
+
+#include <algorithm>
+#include <unordered_map>
+
+namespace sliverkit::triangulation {
+namespace {
+
+using geometry::Interval;
+using geometry::IntegerScaling;
+using geometry::Sign;
+using geometry::sign_of;
+
+/// The mesh's points as exact integers in a common unit 2^E (weights in 2^(2E)).
+struct IntegerMesh {
+  IntegerScaling scale;
+  std::vector<std::array<mpz_class, 3>> X;
+  std::vector<mpz_class> W;
+  mpz_class unit_offset;  ///< 2^(-E): an offset of 1 in integer units
+
+  explicit IntegerMesh(const PeriodicMesh& m) {
+    for (const auto& p : m.points) {
+      scale.coordinate(p.x);
+      scale.coordinate(p.y);
+      scale.coordinate(p.z);
+    }
+    for (double w : m.weights) scale.weight(w);
+    scale.offset();
+    X.reserve(m.points.size());
+    for (const auto& p : m.points) X.push_back({scale.integer(p.x), scale.integer(p.y), scale.integer(p.z)});
+    W.reserve(m.points.size());
+    for (size_t i = 0; i < m.points.size(); ++i)
+      W.push_back(m.weights.empty() ? mpz_class(0) : scale.integer(m.weights[i], 2));
+    unit_offset = scale.integer_offset(1);
+  }
+  std::array<mpz_class, 3> point(int v, const Offset& o) const {
+    return {X[v][0] + o[0] * unit_offset, X[v][1] + o[1] * unit_offset, X[v][2] + o[2] * unit_offset};
+  }
+};
+
+using ZV = std::array<mpz_class, 3>;
+ZV zsub(const ZV& a, const ZV& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+mpz_class zdet3(const ZV& a, const ZV& b, const ZV& c) {
+  return a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
+         a[2] * (b[0] * c[1] - b[1] * c[0]);
+}
+mpz_class zdot(const ZV& a, const ZV& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+
+/// Power test of the facet opposite vertex 0..3 of a cell: sign of pi(z^, e^) where z^ is the
+/// orthosphere of the cell's weighted points and e^ the opposite weighted point.  By the Schur
+/// complement, det[M l; e^T l_e] = det(M) pi with M the rows e_i = x_i - a and
+/// l_i = |e_i|^2 - (w_i - w_a): sign(pi) = sign(D4) sign(det M).
+int power_sign_exact(const IntegerMesh& im, const std::array<std::pair<int, Offset>, 5>& pts) {
+  const ZV a = im.point(pts[0].first, pts[0].second);
+  std::array<ZV, 4> e;
+  std::array<mpz_class, 4> l;
+  for (int i = 0; i < 4; ++i) {
+    e[i] = zsub(im.point(pts[i + 1].first, pts[i + 1].second), a);
+    l[i] = zdot(e[i], e[i]) - (im.W[pts[i + 1].first] - im.W[pts[0].first]);
+  }
+  const mpz_class m123 = zdet3(e[0], e[1], e[2]);
+  const mpz_class d4 = -l[0] * zdet3(e[1], e[2], e[3]) + l[1] * zdet3(e[0], e[2], e[3]) -
+                       l[2] * zdet3(e[0], e[1], e[3]) + l[3] * m123;
+  return sgn(d4) * sgn(m123);
+}
+
+using IV = std::array<Interval, 3>;
+IV isub(const IV& a, const IV& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+Interval idet3(const IV& a, const IV& b, const IV& c) {
+  return a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
+         a[2] * (b[0] * c[1] - b[1] * c[0]);
+}
+Interval idot(const IV& a, const IV& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+
+IV ipoint(const PeriodicMesh& m, int v, const Offset& o) {
+  const auto& p = m.points[v];
+  return {Interval(p.x) + o[0], Interval(p.y) + o[1], Interval(p.z) + o[2]};
+}
+
+/// The same power test in interval arithmetic: a sign, or 2 (= uncertain).
+int power_sign_filtered(const PeriodicMesh& m, const std::array<std::pair<int, Offset>, 5>& pts) {
+  const IV a = ipoint(m, pts[0].first, pts[0].second);
+  const double wa = m.weights.empty() ? 0.0 : m.weights[pts[0].first];
+  std::array<IV, 4> e;
+  std::array<Interval, 4> l;
+  for (int i = 0; i < 4; ++i) {
+    e[i] = isub(ipoint(m, pts[i + 1].first, pts[i + 1].second), a);
+    const double wi = m.weights.empty() ? 0.0 : m.weights[pts[i + 1].first];
+    l[i] = idot(e[i], e[i]) - (Interval(wi) - Interval(wa));
+  }
+  const Interval m123 = idet3(e[0], e[1], e[2]);
+  const Interval d4 = -l[0] * idet3(e[1], e[2], e[3]) + l[1] * idet3(e[0], e[2], e[3]) -
+                      l[2] * idet3(e[0], e[1], e[3]) + l[3] * m123;
+  const Sign s1 = sign_of(d4), s2 = sign_of(m123);
+  if (s1 == Sign::uncertain || s2 == Sign::uncertain) return 2;
+  return geometry::to_int(s1) * geometry::to_int(s2);
+}
+
+/// Canonical key of a facet: its three (vertex, offset) refs translated so the smallest ref
+/// has offset 0, sorted.  Two cells share a facet iff their keys are equal.
+struct FacetKey {
+  std::array<int, 12> k;
+  bool operator==(const FacetKey& o) const { return k == o.k; }
+};
+struct FacetKeyHash {
+  size_t operator()(const FacetKey& f) const {
+    size_t h = 1469598103934665603ull;
+    for (int x : f.k) h = (h ^ static_cast<size_t>(x + 0x9e3779b9)) * 1099511628211ull;
+    return h;
+  }
+};
+using Ref = std::pair<int, Offset>;
+
+FacetKey facet_key(std::array<Ref, 3> refs, Offset* base) {
+  std::sort(refs.begin(), refs.end());
+  *base = refs[0].second;
+  FacetKey key;
+  for (int i = 0; i < 3; ++i) {
+    key.k[4 * i] = refs[i].first;
+    for (int d = 0; d < 3; ++d) key.k[4 * i + 1 + d] = refs[i].second[d] - (*base)[d];
+  }
+  return key;
+}
+
+ValidationReport validate(const PeriodicMesh& mesh) {
+  ValidationReport r;
+  r.cells = mesh.cells.size();
+  const IntegerMesh im(mesh);
+  const auto note = [&](const std::string& what) {
+    if (r.first_problem.empty()) r.first_problem = what;
+  };
+  // Orientation and total volume, exactly: sum of 6V in units 2^(3E) must be 6 * 2^(-3E).
+  mpz_class volume6;
+  std::vector<char> is_vertex(mesh.points.size(), 0);
+  for (size_t ci = 0; ci < mesh.cells.size(); ++ci) {
+    const auto& c = mesh.cells[ci];
+    const ZV p0 = im.point(c.vertex[0], c.offset[0]);
+    const mpz_class det = zdet3(zsub(im.point(c.vertex[1], c.offset[1]), p0),
+                                zsub(im.point(c.vertex[2], c.offset[2]), p0),
+                                zsub(im.point(c.vertex[3], c.offset[3]), p0));
+    if (sgn(det) <= 0) {
+      ++r.non_positive_cells;
+      note("cell " + std::to_string(ci) + " is not positively oriented");
+    }
+    volume6 += det;
+    for (int v : c.vertex) is_vertex[v] = 1;
+  }
+  const mpz_class expected = 6 * im.unit_offset * im.unit_offset * im.unit_offset;
+  r.volume_is_one = volume6 == expected;
+  if (!r.volume_is_one) note("the cells' volumes do not sum to the volume of the period");
+  for (char v : is_vertex) r.missing_vertices += v ? 0 : 1;
+
+  // Adjacency by facet matching, then the local regularity of each shared facet.
+  std::unordered_map<FacetKey, std::pair<int, int>, FacetKeyHash> first_side;
+  first_side.reserve(mesh.cells.size() * 2 + 16);
+  for (size_t ci = 0; ci < mesh.cells.size(); ++ci) {
+    const auto& c = mesh.cells[ci];
+    for (int i = 0; i < 4; ++i) {
+      std::array<Ref, 3> refs;
+      for (int j = 0, n = 0; j < 4; ++j)
+        if (j != i) refs[n++] = {c.vertex[j], c.offset[j]};
+      Offset base;
+      const FacetKey key = facet_key(refs, &base);
+      auto it = first_side.find(key);
+      if (it == first_side.end()) {
+        first_side.emplace(key, std::make_pair(static_cast<int>(ci), i));
+        continue;
+      }
+      const auto [cj, j] = it->second;
+      first_side.erase(it);
+      const auto& d = mesh.cells[cj];
+      // The other cell's frame differs by the offset of the facet's smallest ref.
+      std::array<Ref, 3> drefs;
+      for (int a = 0, n = 0; a < 4; ++a)
+        if (a != j) drefs[n++] = {d.vertex[a], d.offset[a]};
+      Offset dbase;
+      facet_key(drefs, &dbase);
+      const Offset shift{base[0] - dbase[0], base[1] - dbase[1], base[2] - dbase[2]};
+      const Offset opp{d.offset[j][0] + shift[0], d.offset[j][1] + shift[1], d.offset[j][2] + shift[2]};
+      // Agreement with the snapshot's (CGAL's) adjacency.
+      if (c.neighbor[i] != static_cast<int>(cj) || c.opposite_vertex[i] != d.vertex[j] || c.opposite_offset[i] != opp) {
+        ++r.adjacency_errors;
+        note("cell " + std::to_string(ci) + ": stored neighbour across facet " + std::to_string(i) +
+             " disagrees with the facet matching");
+      }
+      const std::array<Ref, 5> five{Ref{c.vertex[0], c.offset[0]}, Ref{c.vertex[1], c.offset[1]},
+                                    Ref{c.vertex[2], c.offset[2]}, Ref{c.vertex[3], c.offset[3]},
+                                    Ref{d.vertex[j], opp}};
+      int s = power_sign_filtered(mesh, five);
+      if (s == 2) {
+        ++r.filter_failures;
+        s = power_sign_exact(im, five);
+      }
+      ++r.facets;
+      if (s < 0) {
+        ++r.non_regular_facets;
+        note("facet " + std::to_string(i) + " of cell " + std::to_string(ci) +
+             " is not locally regular (the opposite vertex lies inside the orthosphere)");
+      } else if (s == 0) {
+        ++r.cospherical_facets;
+      }
+    }
+  }
+  if (!first_side.empty()) {
+    r.adjacency_errors += first_side.size();
+    note(std::to_string(first_side.size()) + " facets are not shared by two cells");
+  }
+  r.ok = r.non_regular_facets == 0 && r.non_positive_cells == 0 && r.adjacency_errors == 0 && r.volume_is_one &&
+         !mesh.cells.empty();
+  if (mesh.cells.empty()) note("no cells");
+  return r;
+}
+
+}  // namespace
+
+ValidationReport is_delaunay_exact(const PeriodicMesh& mesh) {
+  for (size_t i = 0; i < mesh.weights.size(); ++i)
+    if (mesh.weights[i] != 0) {
+      ValidationReport r;
+      r.first_problem = "point " + std::to_string(i + 1) + " has a non-zero weight: not a Delaunay triangulation";
+      return r;
+    }
+  ValidationReport r = validate(mesh);
+  if (r.missing_vertices > 0) {
+    r.ok = false;
+    if (r.first_problem.empty())
+      r.first_problem = std::to_string(r.missing_vertices) + " points are vertices of no cell";
+  }
+  return r;
+}
+
+ValidationReport is_regular_exact(const PeriodicMesh& mesh) { return validate(mesh); }
+
+std::vector<Exact> nearest_neighbour_distance2(const PeriodicMesh& delaunay) {
+  std::vector<Exact> n2(delaunay.points.size(), Exact(-1));
+  for (const auto& c : delaunay.cells)
+    for (const auto& e : quality::kEdges) {
+      const Exact d2 = geometry::squared_distance(delaunay.exact_point(c, e[0]), delaunay.exact_point(c, e[1]));
+      for (int v : {c.vertex[e[0]], c.vertex[e[1]]})
+        if (n2[v] < 0 || d2 < n2[v]) n2[v] = d2;
+    }
+  return n2;
+}
+
+WeightPropertyReport check_weight_property(const PeriodicMesh& delaunay, const std::vector<double>& weights,
+                                           double omega0) {
+  WeightPropertyReport r;
+  const auto n2 = nearest_neighbour_distance2(delaunay);
+  const Exact w0(omega0);
+  r.max_usage = 0;
+  for (size_t i = 0; i < weights.size() && i < n2.size(); ++i) {
+    const Exact w(weights[i]);
+    const Exact cap = w0 * w0 * n2[i];
+    const bool bad = w < 0 || n2[i] <= 0 || w > cap;
+    if (n2[i] > 0) r.max_usage = std::max(r.max_usage, Exact(w / cap));
+    if (bad) {
+      ++r.violations;
+      if (r.first_violation < 0) r.first_violation = static_cast<int>(i);
+    }
+  }
+  r.ok = r.violations == 0 && weights.size() == delaunay.points.size();
+  return r;
+}
+
+RadiusEdgeCertificate certify_radius_edge(const PeriodicMesh& mesh, double rho0) {
+  RadiusEdgeCertificate cert;
+  const Exact target = Exact(rho0) * Exact(rho0);
+  const double target_hi = target.get_d() * (1 + 1e-15), target_lo = target.get_d() * (1 - 1e-15);
+  std::vector<std::pair<double, double>> enclosure(mesh.cells.size());
+  double max_inf = -1;
+  std::vector<int> undecided;
+  for (size_t ci = 0; ci < mesh.cells.size(); ++ci) {
+    const auto& c = mesh.cells[ci];
+    std::array<geometry::Vec3<Interval>, 4> v;
+    for (int i = 0; i < 4; ++i) {
+      const auto p = ipoint(mesh, c.vertex[i], c.offset[i]);
+      v[i] = {p[0], p[1], p[2]};
+    }
+    auto s = geometry::circumsphere(v[0], v[1], v[2], v[3]);
+    double l2_sup = HUGE_VAL, l2_inf = HUGE_VAL;
+    for (const auto& e : quality::kEdges) {
+      const Interval d = geometry::squared_distance(v[e[0]], v[e[1]]);
+      l2_inf = std::min(l2_inf, d.inf());
+      l2_sup = std::min(l2_sup, d.sup());
+    }
+    if (!s || !(l2_inf > 0)) {
+      enclosure[ci] = {0, HUGE_VAL};
+      undecided.push_back(static_cast<int>(ci));
+      continue;
+    }
+    const double lo = s->weight.inf() / l2_sup;  // rounding of these two divisions is covered
+    const double hi = s->weight.sup() / l2_inf;  // by the 1e-15 margins below
+    enclosure[ci] = {lo * (1 - 1e-15), hi * (1 + 1e-15)};
+    max_inf = std::max(max_inf, enclosure[ci].first);
+    if (enclosure[ci].first > target_hi) cert.violating.push_back(static_cast<int>(ci));
+    else if (enclosure[ci].second >= target_lo) undecided.push_back(static_cast<int>(ci));
+  }
+  // Exact decisions: cells undecided against rho0, and every candidate for the maximum.
+  std::vector<char> done(mesh.cells.size(), 0);
+  const auto exact_ratio = [&](int ci) {
+    ++cert.exact_evaluations;
+    auto q = quality::tetra_quality(mesh.exact_tetrahedron(mesh.cells[ci]));
+    return q ? q->radius_edge2 : Exact(-1);  // a flat cell has no circumsphere
+  };
+  std::vector<int> violating_exact;
+  for (int ci : undecided) {
+    const Exact q = exact_ratio(ci);
+    done[ci] = 1;
+    if (q < 0 || q > target) violating_exact.push_back(ci);
+    if (q >= 0 && (cert.worst_cell < 0 || q > cert.max_ratio2)) {
+      cert.max_ratio2 = q;
+      cert.worst_cell = ci;
+    }
+  }
+  for (size_t ci = 0; ci < mesh.cells.size(); ++ci) {
+    if (done[ci] || enclosure[ci].second < max_inf) continue;
+    const Exact q = exact_ratio(static_cast<int>(ci));
+    if (cert.worst_cell < 0 || q > cert.max_ratio2) {
+      cert.max_ratio2 = q;
+      cert.worst_cell = static_cast<int>(ci);
+    }
+  }
+  cert.violating.insert(cert.violating.end(), violating_exact.begin(), violating_exact.end());
+  std::sort(cert.violating.begin(), cert.violating.end());
+  return cert;
+}
+
+}  // namespace sliverkit::triangulation
