@@ -101,8 +101,9 @@ PeriodicMesh snapshot(const T& t, IndexOf index_of, const std::vector<Vec3<doubl
 }
 
 template <class T>
-void require_one_sheet(const T& t) {
-  if (!t.is_triangulation_in_1_sheet())
+void require_one_sheet(T& t) {
+  if (!t.is_1_cover() && t.is_triangulation_in_1_sheet()) t.convert_to_1_sheeted_covering();
+  if (!t.is_1_cover())
     throw TriangulationError(
         "the point set is too sparse for a 1-sheeted periodic triangulation (CGAL keeps the "
         "27-sheeted covering): add points (e.g. refine to a Ratio Property)");

@@ -218,6 +218,41 @@ ValidationReport validate(const PeriodicMesh& mesh) {
 
 }  // namespace
 
+size_t rebuild_adjacency(PeriodicMesh& mesh) {
+  std::unordered_map<FacetKey, std::pair<int, int>, FacetKeyHash> first_side;
+  for (size_t ci = 0; ci < mesh.cells.size(); ++ci) {
+    auto& c = mesh.cells[ci];
+    for (int i = 0; i < 4; ++i) {
+      std::array<Ref, 3> refs;
+      for (int j = 0, n = 0; j < 4; ++j)
+        if (j != i) refs[n++] = {c.vertex[j], c.offset[j]};
+      Offset base;
+      const FacetKey key = facet_key(refs, &base);
+      auto it = first_side.find(key);
+      if (it == first_side.end()) {
+        first_side.emplace(key, std::make_pair(static_cast<int>(ci), i));
+        continue;
+      }
+      const auto [cj, j] = it->second;
+      first_side.erase(it);
+      auto& d = mesh.cells[cj];
+      std::array<Ref, 3> drefs;
+      for (int a = 0, n = 0; a < 4; ++a)
+        if (a != j) drefs[n++] = {d.vertex[a], d.offset[a]};
+      Offset dbase;
+      facet_key(drefs, &dbase);
+      const Offset shift{base[0] - dbase[0], base[1] - dbase[1], base[2] - dbase[2]};
+      c.neighbor[i] = cj;
+      c.opposite_vertex[i] = d.vertex[j];
+      c.opposite_offset[i] = {d.offset[j][0] + shift[0], d.offset[j][1] + shift[1], d.offset[j][2] + shift[2]};
+      d.neighbor[j] = static_cast<int>(ci);
+      d.opposite_vertex[j] = c.vertex[i];
+      d.opposite_offset[j] = {c.offset[i][0] - shift[0], c.offset[i][1] - shift[1], c.offset[i][2] - shift[2]};
+    }
+  }
+  return first_side.size();
+}
+
 ValidationReport is_delaunay_exact(const PeriodicMesh& mesh) {
   for (size_t i = 0; i < mesh.weights.size(); ++i)
     if (mesh.weights[i] != 0) {

@@ -40,6 +40,10 @@ ValidationReport is_delaunay_exact(const PeriodicMesh& mesh);
 /// triangulation; the caller decides whether they are acceptable).
 ValidationReport is_regular_exact(const PeriodicMesh& mesh);
 
+/// Recomputes every cell's neighbour / opposite-vertex fields by facet matching (e.g. after
+/// editing cells).  Returns the number of facets that are not shared by exactly two cells.
+size_t rebuild_adjacency(PeriodicMesh& mesh);
+
 /// Weight Property [omega0] (Section 4): 0 <= P^2 <= omega0^2 N(p)^2 for every p, with N(p)
 /// the distance to the nearest other point of S = S0 + Z^3 (an edge of Del S, so `delaunay`
 /// must be the unweighted periodic Delaunay triangulation of the same points).  Exact.
