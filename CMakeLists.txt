@@ -45,6 +45,7 @@ file(GLOB SLIVERKIT_LIB_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_SOURCE_DIR}/src/quality/*.cpp
      ${CMAKE_SOURCE_DIR}/src/claims/*.cpp
      ${CMAKE_SOURCE_DIR}/src/pointsets/*.cpp
+     ${CMAKE_SOURCE_DIR}/src/exudation/*.cpp
      ${CMAKE_SOURCE_DIR}/src/io/*.cpp)
 add_library(sliverkit_core STATIC ${SLIVERKIT_LIB_SOURCES})
 target_include_directories(sliverkit_core PUBLIC ${CMAKE_SOURCE_DIR}/src
