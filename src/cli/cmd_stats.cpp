@@ -1,0 +1,125 @@
+// SPDX-License-Identifier: MIT
+// `sliverkit stats FILE`: the periodic Delaunay triangulation of a point file and its quality
+// statistics as both papers report them (quality/statistics.hpp), as a table or JSON; the
+// ratio-angle plot of the experimental paper's Fig. 3 (--plot) and the mesh with per-cell
+// fields (--mesh).  Output is deterministic: the same file gives the same bytes.
+#include "cli/command.hpp"
+#include "io/mesh_writer.hpp"
+#include "io/parse_number.hpp"
+#include "io/point_file.hpp"
+#include "quality/scatter_plot.hpp"
+#include "quality/statistics.hpp"
+#include "triangulation/periodic_triangulation.hpp"
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+namespace sliverkit::cli {
+namespace {
+
+struct StatsOptions {
+  std::string file;
+  bool json = false;
+  std::string plot, mesh_out;
+  std::string sliver_sigma = "0.01";
+  double fuzzy = 0.1;
+  std::string convention = "true";
+  // HOOK(--self-check): the exact validators (triangulation/validate.hpp) go here: a
+  // `bool self_check` option, run after triangulating; its report replaces the JSON's
+  // "validation": null and a failed validation makes the command fail.
+};
+
+std::string fuzzy_text(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", x);
+  return buf;
+}
+
+int run_stats(const StatsOptions& o) {
+  quality::StatisticsOptions so;
+  try {
+    so.sliver_sigma = io::parse_rational(o.sliver_sigma);
+  } catch (const io::ParseError& e) {
+    throw InputError(std::string("--sliver-sigma: ") + e.what());
+  }
+  if (so.sliver_sigma <= 0) throw InputError("--sliver-sigma must be positive, got " + o.sliver_sigma);
+  if (!quality::valid_fuzzy_epsilon(o.fuzzy))
+    throw InputError("--fuzzy must lie in (0, 1/3) (the taxonomy's eps), got " + fuzzy_text(o.fuzzy));
+  quality::DihedralConvention conv;
+  if (o.convention == "true")
+    conv = quality::DihedralConvention::true_angle;
+  else if (o.convention == "folded")
+    conv = quality::DihedralConvention::folded;
+  else
+    throw InputError("--convention must be 'true' or 'folded', got '" + o.convention + "'");
+  // Check output names before the work, so a typo costs nothing.
+  io::MeshFormat mesh_format{};
+  if (!o.mesh_out.empty()) {
+    try {
+      mesh_format = io::mesh_format_from_path(o.mesh_out);
+    } catch (const io::MeshFormatError& e) {
+      throw InputError(std::string("--mesh: ") + e.what());
+    }
+  }
+  if (!o.plot.empty() && (o.plot.size() < 5 || o.plot.compare(o.plot.size() - 4, 4, ".png") != 0))
+    throw InputError("--plot: the file name must end in .png, got '" + o.plot + "'");
+
+  std::vector<geometry::Vec3<double>> points;
+  try {
+    points = io::read_points(o.file);
+  } catch (const io::PointFileError& e) {
+    throw InputError(e.what());
+  }
+  triangulation::PeriodicMesh mesh;
+  try {
+    mesh = triangulation::periodic_delaunay(points);
+  } catch (const triangulation::TriangulationError& e) {
+    throw InputError(o.file + ": " + e.what());
+  }
+  // HOOK(--self-check): validate `mesh` exactly here (is_delaunay_exact).
+  so.fuzzy_epsilon = o.fuzzy;
+  so.keep_cells = !o.plot.empty() || !o.mesh_out.empty();
+  const quality::Statistics st = quality::compute_statistics(mesh, so);
+
+  // Every output is built in memory first; files are written atomically only after all of
+  // them succeeded, so a failure leaves no partial output.
+  const std::string text = o.json ? quality::to_json(st, conv).dump(2) + "\n" : quality::render_statistics(st, conv);
+  std::string png, mesh_text;
+  if (!o.plot.empty()) {
+    try {
+      png = quality::ratio_angle_plot_png(st.cells, conv,
+                                          o.file + ": " + std::to_string(st.tetrahedra) + " tetrahedra, " +
+                                              std::to_string(st.vertices) + " vertices");
+    } catch (const quality::PlotError& e) {
+      throw InputError(std::string("--plot: ") + e.what());
+    }
+  }
+  if (!o.mesh_out.empty()) mesh_text = io::format_mesh(mesh, st.cells, mesh_format);
+  if (!o.plot.empty()) write_file_atomically(o.plot, png);
+  if (!o.mesh_out.empty()) write_file_atomically(o.mesh_out, mesh_text);
+  std::cout << text;
+  return 0;
+}
+
+CommandRegistrar reg{
+    "stats", "quality statistics of the periodic Delaunay triangulation of a point file (both papers' tables)",
+    [](CLI::App& sub) -> std::function<int()> {
+      auto o = std::make_shared<StatsOptions>();
+      sub.add_option("file", o->file, "point file (.pts or .xyz), points in [0,1)^3")->required();
+      sub.add_flag("--json", o->json, "machine-readable output");
+      sub.add_option("--plot", o->plot, "write the ratio-angle scatter plot (Fig. 3 of the experimental paper) as PNG");
+      sub.add_option("--mesh", o->mesh_out, "write the triangulation as Medit .mesh or VTK .vtu with per-cell fields");
+      sub.add_option("--sliver-sigma", o->sliver_sigma,
+                     "count cells with sigma = V/L^3 below this exact threshold (fraction or decimal)")
+          ->capture_default_str();
+      sub.add_option("--fuzzy", o->fuzzy, "the taxonomy's fuzzy threshold eps, in (0, 1/3)")->capture_default_str();
+      sub.add_option("--convention", o->convention,
+                     "which minimum dihedral angle min_dihedral_deg reports: true (zeta, experimental paper) "
+                     "or folded (min(theta, 180-theta), CGAL's exuder)")
+          ->capture_default_str();
+      return [o] { return run_stats(*o); };
+    }};
+
+}  // namespace
+}  // namespace sliverkit::cli
