@@ -205,6 +205,53 @@ TEST_CASE("statistics agree with a brute-force exact recomputation", "[quality][
   CHECK(s.negative > 0);
 }
 
+TEST_CASE("statistics: ulp-perturbed copies of boundary cells (near ties, near bin ends)",
+          "[quality][statistics]") {
+  // Copies of the r/l = 1 cell and of a cell with a 5-degree dihedral angle, every coordinate
+  // moved by a few ulps: exact values straddle the bin ends and nearly tie, closer than the
+  // double evaluation can resolve, so only the exact decisions give the brute-force answer.
+  std::mt19937_64 g(sliverkit::testing::test_seed("statistics ulp perturbations"));
+  const double h = 1.0 / 8;
+  const auto sc = [&](double x, double y, double z) { return V{0.5 + h * x, 0.5 + h * y, 0.5 + h * z}; };
+  const double r5 = 5 * M_PI / 180;
+  const std::array<V, 4> base_rl{sc(1, 1, 0), sc(1, 0, 1), sc(0, 1, 1), sc(1, -1, 0)};
+  const std::array<V, 4> base_z{V{0.1, 0.1, 0.1}, V{0.6, 0.1, 0.1}, V{0.35, 0.4, 0.1},
+                                V{0.35, 0.1 + 0.3 * std::cos(r5), 0.1 + 0.3 * std::sin(r5)}};
+  const auto nudge = [&](double x) {
+    for (int k = static_cast<int>(g() % 7) - 3; k != 0; k += k > 0 ? -1 : 1) x = std::nextafter(x, k > 0 ? 2.0 : -1.0);
+    return x;
+  };
+  // A nearly flat sliver (height 2^-27): its double sigma and angles carry relative errors
+  // near 1e-8, as large as the spread of the copies, so the double order of the copies is
+  // noise and only the error-bounded candidate sets find the exact extremes.
+  const double e = 0x1p-27;
+  const std::array<V, 4> base_flat{V{0.2, 0.2, 0.5 + e}, V{0.7, 0.2, 0.5 - e}, V{0.7, 0.7, 0.5 + e},
+                                   V{0.2, 0.7, 0.5 - e}};
+  for (const auto* base : {&base_rl, &base_z, &base_flat}) {
+    PeriodicMesh m;
+    for (int k = 0; k < 300; ++k) {
+      std::array<V, 4> t = *base;
+      for (auto& p : t) p = {nudge(p.x), nudge(p.y), nudge(p.z)};
+      add_cell(m, t);
+    }
+    const Statistics s = compute_statistics(m);
+    const Brute b = brute_force(m, s.options.sliver_sigma);
+    const auto q = [&](int cell) { return *tetra_quality<Exact>(m.exact_tetrahedron(m.cells[static_cast<size_t>(cell)])); };
+    const auto T = DihedralConvention::true_angle, F = DihedralConvention::folded;
+    INFO((base == &base_rl ? "r/l = 1 copies" : base == &base_z ? "5-degree copies" : "flat copies"));
+    CHECK(s.radius_edge_bins.count == b.rl_bins);
+    CHECK(s.zeta_true_bins.count == b.zt_bins);
+    CHECK(s.zeta_folded_bins.count == b.zf_bins);
+    CHECK(q(s.radius_edge.max.cell).radius_edge2 == q(b.max_rl).radius_edge2);
+    CHECK(q(s.radius_edge.min.cell).radius_edge2 == q(b.min_rl).radius_edge2);
+    CHECK(key(q(s.sigma.min.cell)) == key(q(b.min_sigma)));
+    CHECK(key(q(s.sigma.max.cell)) == key(q(b.max_sigma)));
+    CHECK(compare_angles(q(s.zeta_true.min.cell).min_dihedral(T), q(b.min_zt).min_dihedral(T), T) == Sign::zero);
+    CHECK(compare_angles(q(s.zeta_true.max.cell).min_dihedral(T), q(b.max_zt).min_dihedral(T), T) == Sign::zero);
+    CHECK(compare_angles(q(s.zeta_folded.min.cell).min_dihedral(F), q(b.min_zf).min_dihedral(F), F) == Sign::zero);
+  }
+}
+
 TEST_CASE("statistics: exact ties, the r/l = 1 boundary, JSON keys and determinism", "[quality][statistics]") {
   PeriodicMesh m;
   const double h = 1.0 / 8;
