@@ -6,6 +6,7 @@
 #include "quality/tetra_quality.hpp"
 
 #include <algorithm>
+#include <iterator>
 #include <unordered_map>
 
 namespace sliverkit::triangulation {
@@ -217,6 +218,32 @@ ValidationReport validate(const PeriodicMesh& mesh) {
 }
 
 }  // namespace
+
+bool same_cells(const PeriodicMesh& a, const PeriodicMesh& b, size_t* differences) {
+  const auto keys = [](const PeriodicMesh& m) {
+    std::vector<std::array<int, 16>> out;
+    out.reserve(m.cells.size());
+    for (const auto& c : m.cells) {
+      std::array<Ref, 4> r{Ref{c.vertex[0], c.offset[0]}, Ref{c.vertex[1], c.offset[1]},
+                           Ref{c.vertex[2], c.offset[2]}, Ref{c.vertex[3], c.offset[3]}};
+      std::sort(r.begin(), r.end());
+      const Offset base = r[0].second;
+      std::array<int, 16> k;
+      for (int i = 0; i < 4; ++i) {
+        k[4 * i] = r[i].first;
+        for (int d = 0; d < 3; ++d) k[4 * i + 1 + d] = r[i].second[d] - base[d];
+      }
+      out.push_back(k);
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+  };
+  const auto ka = keys(a), kb = keys(b);
+  std::vector<std::array<int, 16>> diff;
+  std::set_symmetric_difference(ka.begin(), ka.end(), kb.begin(), kb.end(), std::back_inserter(diff));
+  if (differences) *differences = diff.size();
+  return diff.empty();
+}
 
 size_t rebuild_adjacency(PeriodicMesh& mesh) {
   std::unordered_map<FacetKey, std::pair<int, int>, FacetKeyHash> first_side;

@@ -40,6 +40,11 @@ ValidationReport is_delaunay_exact(const PeriodicMesh& mesh);
 /// triangulation; the caller decides whether they are acceptable).
 ValidationReport is_regular_exact(const PeriodicMesh& mesh);
 
+/// Do two snapshots have the same cells (as sets of vertex copies, up to periodic
+/// translation)?  E.g. an incrementally maintained triangulation against one rebuilt from
+/// scratch.  `differences` (optional) receives the number of cells in one but not the other.
+bool same_cells(const PeriodicMesh& a, const PeriodicMesh& b, size_t* differences = nullptr);
+
 /// Recomputes every cell's neighbour / opposite-vertex fields by facet matching (e.g. after
 /// editing cells).  Returns the number of facets that are not shared by exactly two cells.
 size_t rebuild_adjacency(PeriodicMesh& mesh);

@@ -1,0 +1,81 @@
+// SPDX-License-Identifier: MIT
+// Sliver exudation (theory paper, Section 7; experimental paper, SLIVER EXUDATION): every
+// vertex pumped once, in a schedule, with every floating-point pumping decision certified
+// against the exact one (DESIGN.md, "The exactness contract").
+#pragma once
+#include "exudation/mesh.hpp"
+#include "exudation/pump.hpp"
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace sliverkit::exudation {
+
+enum class Order {
+  input,        ///< vertex index order
+  random,       ///< seeded permutation
+  worst_first,  ///< by the score of the worst incident cell at the start, worst first
+};
+Order parse_order(const std::string& s);
+const char* to_string(Order o);
+
+enum class Check {
+  exact,  ///< decide in exact arithmetic only
+  cross,  ///< double proposes, exact decides; every decision compared and counted
+  none,   ///< double only (uncertified; the final exact validation still runs)
+};
+Check parse_check(const std::string& s);
+const char* to_string(Check c);
+
+struct ExudeOptions {
+  double omega0 = 0.45;
+  Criterion criterion = Criterion::sigma;
+  Order order = Order::random;
+  std::uint64_t seed = 1;
+  Check check = Check::cross;
+  std::function<void(size_t done, size_t total)> progress;  ///< called now and then
+  /// Test hook: corrupts the double path's critical weights (to show the mismatch counter
+  /// fires).  Never set by the command line.
+  bool corrupt_fast_path_for_testing = false;
+};
+
+/// Counts of compared decisions and of disagreements between the double and exact paths.
+struct DecisionCounters {
+  size_t pops = 0, pop_mismatches = 0;              ///< which cell is absorbed, in order
+  size_t invariant_checks = 0, invariant_violations = 0;  ///< non-decreasing popped keys (double)
+  size_t argmax = 0, argmax_mismatches = 0;          ///< the skyline's highest interval
+  size_t inside = 0, inside_mismatches = 0;          ///< proposed weight strictly inside the exact interval
+  size_t limit = 0, limit_mismatches = 0;            ///< weight <= omega0^2 N(p)^2, exactly
+  size_t exact_invariant_violations = 0;             ///< must stay 0: the mathematics
+  size_t total() const { return pops + invariant_checks + argmax + inside + limit; }
+  size_t mismatches() const {
+    return pop_mismatches + invariant_violations + argmax_mismatches + inside_mismatches + limit_mismatches;
+  }
+};
+
+struct MismatchRecord {
+  int vertex;
+  std::string kind;    ///< "pop", "argmax", "inside", "limit", "invariant"
+  std::string detail;  ///< the configuration and both answers, exact values as fractions
+};
+
+struct ExudeResult {
+  std::vector<double> weights;
+  DecisionCounters counters;
+  std::vector<MismatchRecord> log;  ///< the first mismatches (at most 100)
+  size_t pumped = 0, changed = 0;
+  size_t no_double_inside = 0;  ///< best interval too narrow for a double: weight kept at 0
+  size_t flat_cone_cells_double = 0;
+  double seconds = 0;
+};
+
+/// Pumps every vertex once (the papers' single pass).  `nn2[v]` = N(v)^2, exact.  All weights
+/// must be 0 at the start.
+ExudeResult exude(Mesh& mesh, const std::vector<Exact>& nn2, const ExudeOptions& options);
+
+/// The vertex schedule for an order.
+std::vector<int> schedule(const Mesh& mesh, Order order, std::uint64_t seed, Criterion criterion);
+
+}  // namespace sliverkit::exudation

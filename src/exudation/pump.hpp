@@ -1,0 +1,99 @@
+// SPDX-License-Identifier: MIT
+// pump_vertex: the prestar sweep of Section 7 of the theory paper ("Searching the skyline")
+// and of the experimental paper's PUMP.  Let T0 be the triangulation without p.  At weight P^2
+// the star of p is the cone from p over the boundary of C(P^2) = {cells c of T0 :
+// pi(p, c) < P^2}, pi(p, c) = |p - z_c|^2 - Z_c^2 the cell's critical weight.  Starting from
+// p's star at weight 0 (the current triangulation, p at weight 0), the cells of T0 just
+// outside C sit in a frontier priority queue keyed by their critical weights; popping the
+// smallest absorbs that cell into C (the star changes by flips; ties are degenerate moments
+// and are popped together), so the popped keys are non-decreasing (an invariant checked).
+// The skyline is the list of intervals [t_i, t_{i+1}) of W(p) = [0, omega0^2 N(p)^2] between
+// pops, each with its height: the minimum quality over the star's cells (the quality of a
+// tetrahedron does not depend on weights).  The chosen weight is at a highest interval
+// (ties: the smallest weight).
+//
+// The sweep is written once, for a number type FT: double (the fast path, proposing) and
+// Exact (the truth).  `--check cross` runs both and compares every decision.
+#pragma once
+#include "exudation/mesh.hpp"
+#include "geometry/number.hpp"
+
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace sliverkit::exudation {
+
+using geometry::Exact;
+
+/// Quality criteria (all weight-independent).  The score of a tetrahedron is a number whose
+/// order is the criterion's order (larger = better), exact when FT is.
+enum class Criterion {
+  sigma,  ///< sigma = V / L^3 (theory paper); score sigma^2
+  zeta,   ///< true minimum dihedral angle (experimental paper); score -cos(theta_min)|cos|
+  sine,   ///< min over edges of min(theta, 180 - theta) (CGAL's exuder); score sin^2
+};
+Criterion parse_criterion(const std::string& s);  ///< throws std::invalid_argument
+const char* to_string(Criterion c);
+
+/// One absorbed cell of T0: its stored index and critical weight.
+template <class FT>
+struct PumpStep {
+  int cell;
+  FT key;
+};
+
+/// [lo, hi) with the star's minimum score; the last interval is closed at t_max.
+template <class FT>
+struct SkylineInterval {
+  FT lo, hi;
+  FT height;
+  int steps;  ///< cells absorbed before this interval
+};
+
+/// A cell of p's star during the sweep: the cone from p (slot `apex`, offset 0) over a facet,
+/// present for weights in [from, to) (to = t_max if it survives the sweep).
+template <class FT>
+struct ConeLifetime {
+  std::array<Ref, 4> cone;
+  int apex;
+  FT from, to;
+};
+
+template <class FT>
+struct PumpTrajectory {
+  int vertex = -1;
+  FT t_max;                                   ///< omega0^2 N(p)^2
+  std::vector<PumpStep<FT>> steps;            ///< absorbed cells, in pop order
+  std::vector<SkylineInterval<FT>> skyline;   ///< intervals of W(p)
+  int best = 0;                               ///< index of the chosen interval
+  size_t invariant_violations = 0;            ///< popped keys that decreased
+  size_t flat_cone_cells = 0;                 ///< cone cells whose orientation was not positive
+  size_t star_cells = 0;                      ///< cells of p's star at weight 0
+  std::vector<ConeLifetime<FT>> lifetimes;    ///< filled when asked (tests, plots)
+};
+
+/// Sweeps the weight of vertex p (whose current weight must be 0) over [0, t_max] in the
+/// mesh, for FT = double or Exact.
+template <class FT>
+PumpTrajectory<FT> pump_vertex(const Mesh& mesh, int p, const FT& t_max, Criterion criterion,
+                               bool record_lifetimes = false);
+
+/// A double strictly inside the open interval (lo, hi) of exact end points (the midpoint
+/// when it is strictly inside, else the double next above lo), or nullopt if none exists.
+/// For the first interval [0, t_1) the weight 0 itself (no change) is used.
+std::optional<double> weight_inside(const Exact& lo, const Exact& hi);
+
+/// Applies the state after `steps` pops of the sweep: p's star becomes the cone over the
+/// boundary of C, and p's weight becomes `weight`.  The sweep is replayed in FT: Exact keeps
+/// the mesh exactly the regular triangulation; double is the uncertified fast path.
+template <class FT>
+void apply_pump(Mesh& mesh, int p, int steps, double weight);
+
+/// The score of a cell in double and exactly (for reports): sigma, true min dihedral in
+/// degrees, folded min dihedral in degrees.
+double sigma_of(const std::array<geometry::Vec3<Exact>, 4>& t);
+
+}  // namespace sliverkit::exudation
