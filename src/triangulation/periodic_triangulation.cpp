@@ -266,18 +266,16 @@ RefinementResult refine_to_ratio(const std::vector<Vec3<double>>& initial, const
   RefinementResult res;
   res.points = initial;
   P3DT3 t(kUnitCube);
+  // Vertex -> index by coordinates (vertex infos are unreliable while CGAL still works in its
+  // 27-sheeted covering, where one point has several vertex copies).
+  std::map<Key, int> index;
   {
     std::vector<P3DT3::Point> pts;
-    std::map<Key, int> index;
     for (size_t i = 0; i < initial.size(); ++i) {
       pts.emplace_back(initial[i].x, initial[i].y, initial[i].z);
       index[key_of(initial[i].x, initial[i].y, initial[i].z)] = static_cast<int>(i);
     }
     t.insert(pts.begin(), pts.end(), true);
-    for (auto v = t.vertices_begin(); v != t.vertices_end(); ++v) {
-      const auto& p = v->point();
-      v->info() = index.at(key_of(p.x(), p.y(), p.z()));
-    }
   }
   const double target2 = opt.rho0 * opt.rho0;
   const Exact target2_exact = Exact(opt.rho0) * Exact(opt.rho0);
@@ -320,7 +318,12 @@ RefinementResult refine_to_ratio(const std::vector<Vec3<double>>& initial, const
     if (bad.empty() && t.is_triangulation_in_1_sheet()) {
       // Double found no violation: certify exactly, and refine further any cell it missed.
       const PeriodicMesh mesh = snapshot(
-          t, [&](P3DT3::Vertex_handle v) { return v->info(); }, res.points,
+          t,
+          [&](P3DT3::Vertex_handle v) {
+            const auto& p = v->point();
+            return index.at(key_of(p.x(), p.y(), p.z()));
+          },
+          res.points,
           std::vector<double>(res.points.size(), 0.0));
       const RadiusEdgeCertificate cert = certify_radius_edge(mesh, opt.rho0);
       res.exact_threshold_decisions += cert.exact_evaluations;
@@ -361,12 +364,12 @@ RefinementResult refine_to_ratio(const std::vector<Vec3<double>>& initial, const
       }
       const Vec3<double> x{wrap(b.centre.x), wrap(b.centre.y), wrap(b.centre.z)};
       const size_t before = t.number_of_vertices();
-      const auto vh = t.insert(P3DT3::Point(x.x, x.y, x.z));
+      t.insert(P3DT3::Point(x.x, x.y, x.z));
       if (t.number_of_vertices() == before) {  // an existing point: cannot help
         ++rs.skipped;
         continue;
       }
-      vh->info() = static_cast<int>(res.points.size());
+      index[key_of(x.x, x.y, x.z)] = static_cast<int>(res.points.size());
       res.points.push_back(x);
       grid.add(x);
       ++rs.inserted;

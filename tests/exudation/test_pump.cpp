@@ -1,0 +1,203 @@
+// SPDX-License-Identifier: MIT
+// The pumping engine against independent oracles: the star at every interval of the sweep
+// equals p's star in CGAL's regular triangulation rebuilt from scratch with p at a weight
+// inside that interval; each star cell's lifetime equals its existence interval computed by
+// src/geometry (against all periodic copies of the points); the chosen interval is never
+// lower than weight 0's; the Weight Property holds exactly; runs are bit-reproducible;
+// the mismatch counter fires on a deliberately corrupted fast path; degenerate (lattice)
+// input stays exactly regular.
+#include "exudation/exude.hpp"
+#include "exudation/pump.hpp"
+#include "geometry/existence_interval.hpp"
+#include "pointsets/generators.hpp"
+#include "support/seed.hpp"
+#include "triangulation/periodic_triangulation.hpp"
+#include "triangulation/refine.hpp"
+#include "triangulation/validate.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <set>
+
+using namespace sliverkit;
+using namespace sliverkit::exudation;
+using geometry::Exact;
+
+namespace {
+
+std::vector<geometry::Vec3<double>> refined_points(std::uint64_t seed, size_t n = 120, double rho0 = 2.0) {
+  pointsets::GeneratorOptions g;
+  g.n = n;
+  g.seed = seed;
+  triangulation::RefinementOptions o;
+  o.rho0 = rho0;
+  return triangulation::refine_to_ratio(pointsets::generate_points(g), o).points;
+}
+
+using CellKey = std::array<int, 16>;
+
+/// A cell as a set of vertex copies, normalised to p's frame: p at offset 0.
+CellKey key_in_frame(const std::array<Ref, 4>& refs) {
+  std::array<Ref, 4> r = refs;
+  std::sort(r.begin(), r.end());
+  CellKey k;
+  for (int i = 0; i < 4; ++i) {
+    k[4 * i] = r[i].v;
+    for (int d = 0; d < 3; ++d) k[4 * i + 1 + d] = r[i].o[d];
+  }
+  return k;
+}
+
+/// p's star in a snapshot, each cell translated so that p has offset 0.
+std::set<CellKey> star_of(const triangulation::PeriodicMesh& m, int p) {
+  std::set<CellKey> out;
+  for (const auto& c : m.cells)
+    for (int i = 0; i < 4; ++i)
+      if (c.vertex[i] == p) {
+        std::array<Ref, 4> r;
+        for (int j = 0; j < 4; ++j) r[j] = {c.vertex[j], sub(c.offset[j], c.offset[i])};
+        out.insert(key_in_frame(r));
+      }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("the sweep's star equals CGAL's regular triangulation rebuilt at a weight inside each interval",
+          "[exudation][pump]") {
+  const auto pts = refined_points(sliverkit::testing::test_seed("pump_vs_cgal"));
+  const auto del = triangulation::periodic_delaunay(pts);
+  const auto nn2 = triangulation::nearest_neighbour_distance2(del);
+  Mesh mesh(del);
+  int intervals_checked = 0;
+  for (int p : {0, 7, 19, 33, 58, 71, 90, 101}) {
+    const Exact t_max = Exact(0.45) * Exact(0.45) * nn2[p];
+    const auto tr = pump_vertex<Exact>(mesh, p, t_max, Criterion::sigma, true);
+    for (const auto& iv : tr.skyline) {
+      if (!(iv.lo < iv.hi)) continue;
+      const auto w = weight_inside(iv.lo, iv.hi);
+      if (!w) continue;
+      std::set<CellKey> sweep_star;
+      for (const auto& l : tr.lifetimes)
+        if (l.from <= Exact(*w) && Exact(*w) < l.to) sweep_star.insert(key_in_frame(l.cone));
+      std::vector<double> weights(pts.size(), 0.0);
+      weights[p] = *w;
+      const auto reg = triangulation::periodic_regular(pts, weights);
+      REQUIRE(star_of(reg, p) == sweep_star);
+      ++intervals_checked;
+    }
+    // the quality at the chosen interval is at least the quality at weight 0
+    REQUIRE(tr.skyline[tr.best].height >= tr.skyline[0].height);
+    REQUIRE(tr.invariant_violations == 0);
+  }
+  CHECK(intervals_checked >= 10);
+}
+
+TEST_CASE("each star cell lives exactly for its existence interval", "[exudation][pump][existence]") {
+  const auto pts = refined_points(sliverkit::testing::test_seed("pump_existence"));
+  const auto del = triangulation::periodic_delaunay(pts);
+  const auto nn2 = triangulation::nearest_neighbour_distance2(del);
+  Mesh mesh(del);
+  int compared = 0;
+  for (int p : {3, 11, 42}) {
+    const Exact t_max = Exact(0.45) * Exact(0.45) * nn2[p];
+    const auto tr = pump_vertex<Exact>(mesh, p, t_max, Criterion::sigma, true);
+    const auto& x = pts[p];
+    for (const auto& l : tr.lifetimes) {
+      if (!(l.from < l.to)) continue;  // degenerate moment
+      // the other three vertices, and every other point copy near p, as weighted points (all 0)
+      std::vector<geometry::WeightedPoint<Exact>> qrs;
+      for (int i = 0; i < 4; ++i)
+        if (i != l.apex) qrs.push_back(del.exact_weighted_point(l.cone[i].v, l.cone[i].o));
+      std::vector<geometry::WeightedPoint<Exact>> others;
+      for (size_t v = 0; v < pts.size(); ++v)
+        for (int ox = -1; ox <= 1; ++ox)
+          for (int oy = -1; oy <= 1; ++oy)
+            for (int oz = -1; oz <= 1; ++oz) {
+              if (static_cast<int>(v) == p && ox == 0 && oy == 0 && oz == 0) continue;
+              const auto& y = pts[v];
+              const double dx = y.x + ox - x.x, dy = y.y + oy - x.y, dz = y.z + oz - x.z;
+              if (dx * dx + dy * dy + dz * dz > 0.25) continue;  // far points cannot bind
+              others.push_back(del.exact_weighted_point(static_cast<int>(v), {ox, oy, oz}));
+            }
+      const auto w = geometry::existence_interval(del.exact_point(p, {0, 0, 0}), qrs[0], qrs[1], qrs[2], others,
+                                                  Exact(0.45));
+      REQUIRE(w.ok());
+      const auto& U = w->unrestricted;
+      REQUIRE_FALSE(U.empty);
+      const Exact lo = U.lo ? std::max(*U.lo, Exact(0)) : Exact(0);
+      const Exact hi = U.hi ? std::min(*U.hi, t_max) : t_max;
+      REQUIRE(lo == l.from);
+      REQUIRE(hi == l.to);
+      ++compared;
+    }
+  }
+  CHECK(compared > 50);
+}
+
+TEST_CASE("exudation: exact regularity, Weight Property, reproducibility", "[exudation]") {
+  const std::uint64_t seed = sliverkit::testing::test_seed("exude_runs");
+  const auto pts = refined_points(seed, 150);
+  const auto del = triangulation::periodic_delaunay(pts);
+  const auto nn2 = triangulation::nearest_neighbour_distance2(del);
+  for (auto crit : {Criterion::sigma, Criterion::zeta, Criterion::sine}) {
+    ExudeOptions o;
+    o.criterion = crit;
+    o.order = Order::random;
+    o.seed = seed;
+    Mesh a(del), b(del);
+    const auto ra = exude(a, nn2, o);
+    const auto rb = exude(b, nn2, o);
+    REQUIRE(ra.weights == rb.weights);  // bit for bit
+    CHECK(ra.counters.exact_invariant_violations == 0);
+    CHECK(ra.changed > 0);
+    const auto snap = a.snapshot();
+    const auto v = triangulation::is_regular_exact(snap);
+    INFO(v.first_problem);
+    REQUIRE(v.ok);
+    REQUIRE(triangulation::same_cells(snap, triangulation::periodic_regular(pts, ra.weights)));
+    REQUIRE(triangulation::check_weight_property(del, ra.weights, 0.45).ok);
+  }
+}
+
+TEST_CASE("the mismatch counter fires on a corrupted fast path", "[exudation][mismatch]") {
+  const auto pts = refined_points(sliverkit::testing::test_seed("exude_corrupt"), 100);
+  const auto del = triangulation::periodic_delaunay(pts);
+  const auto nn2 = triangulation::nearest_neighbour_distance2(del);
+  ExudeOptions o;
+  Mesh honest(del), corrupt(del);
+  const auto r0 = exude(honest, nn2, o);
+  o.corrupt_fast_path_for_testing = true;
+  const auto r1 = exude(corrupt, nn2, o);
+  CHECK(r1.counters.mismatches() > 0);
+  CHECK(r1.counters.pop_mismatches > 0);
+  CHECK_FALSE(r1.log.empty());
+  // the exact answer wins: same weights as the honest run
+  CHECK(r1.weights == r0.weights);
+  CHECK(triangulation::is_regular_exact(corrupt.snapshot()).ok);
+}
+
+TEST_CASE("degenerate input: a perfect lattice (cospherical everywhere) stays exactly regular",
+          "[exudation][degenerate]") {
+  pointsets::GeneratorOptions g;
+  g.generator = pointsets::Generator::jittered;
+  g.n = 125;
+  g.jitter = 0;  // the 5^3 lattice: 8 cospherical points per cube
+  const auto pts = pointsets::generate_points(g);
+  const auto del = triangulation::periodic_delaunay(pts);
+  REQUIRE(triangulation::is_delaunay_exact(del).ok);
+  const auto nn2 = triangulation::nearest_neighbour_distance2(del);
+  for (auto check : {Check::cross, Check::exact}) {
+    ExudeOptions o;
+    o.check = check;
+    o.criterion = Criterion::zeta;
+    Mesh m(del);
+    const auto r = exude(m, nn2, o);
+    const auto snap = m.snapshot();
+    const auto v = triangulation::is_regular_exact(snap);
+    INFO(v.first_problem << "; mismatches " << r.counters.mismatches());
+    REQUIRE(v.ok);
+    REQUIRE(triangulation::check_weight_property(del, r.weights, 0.45).ok);
+  }
+}
