@@ -214,9 +214,9 @@ int main(int argc, char** argv) {
       std::printf(
           "{\"tool\": \"cgal\", \"cgal_version\": \"%s\", \"points\": \"%s\", "
           "\"input_points\": %zu, \"vertices\": %zu, \"cells_before\": %zu, "
-          "\"cells_after\": %zu, \"min_sine_dihedral_before_deg\": %.6f, "
-          "\"min_sine_dihedral_after_deg\": %.6f, \"min_sine_dihedral_before_deg_cgal\": %.6f, "
-          "\"min_sine_dihedral_after_deg_cgal\": %.6f, \"below5_before\": %zu, "
+          "\"cells_after\": %zu, \"min_sine_dihedral_before_deg\": %.17g, "
+          "\"min_sine_dihedral_after_deg\": %.17g, \"min_sine_dihedral_before_deg_cgal\": %.17g, "
+          "\"min_sine_dihedral_after_deg_cgal\": %.17g, \"below5_before\": %zu, "
           "\"below5_after\": %zu, \"flat_before\": %zu, \"flat_after\": %zu, "
           "\"return_code\": \"%s\", \"seconds_triangulation\": %.6f, \"seconds\": %.6f, "
           "\"seconds_cpu\": %.6f, \"seconds_total\": %.6f%s}\n",

@@ -45,40 +45,42 @@ fi
 [ -n "$work" ] || work="$(mktemp -d "${TMPDIR:-/tmp}/exude_vs_cgal.XXXXXX")"
 mkdir -p "$work" || exit 2
 
-# json_get FILE KEY: the value of top-level KEY in the JSON object of FILE (numbers, true/
-# false, strings without quotes); empty if absent.  Skips anything before the first '{'
-# (progress lines) and nested objects/arrays; understands escaped quotes in strings.
+# json_get FILE PATH: the value at PATH ("key" at top level, "a.b" inside object "a") in the
+# JSON object of FILE (numbers, true/false/null, strings without their quotes); empty if
+# absent.  Skips anything before the first '{' (progress lines); understands nested objects,
+# arrays (their elements are not addressable) and escaped characters in strings.
 json_get() {
   awk -v want="$2" '
+    function path(   p, d) { p = key[1]; for (d = 2; d <= depth; d++) p = p "." key[d]; return p }
     { text = text $0 "\n" }
     END {
-      n = length(text); depth = 0; instr = 0; esc = 0; tok = ""; key = ""; expect_value = 0
+      n = length(text); depth = 0; instr = 0; esc = 0; started = 0
       for (i = 1; i <= n; i++) {
         c = substr(text, i, 1)
+        if (!started) { if (c != "{") continue; started = 1 }
         if (instr) {
           if (esc) { esc = 0; tok = tok c; continue }
           if (c == "\\") { esc = 1; continue }
-          if (c == "\"") {
-            instr = 0
-            if (depth == 1 && expect_value == 0) key = tok
-            else if (depth == 1 && expect_value == 1 && key == want) { print tok; exit }
-            if (depth == 1 && expect_value == 1) expect_value = 0
-            continue
-          }
-          tok = tok c; continue
+          if (c != "\"") { tok = tok c; continue }
+          instr = 0
+          if (expect[depth]) {
+            if (path() == want) { print tok; exit }
+            expect[depth] = isarr[depth]
+          } else key[depth] = tok
+          continue
         }
         if (c == "\"") { instr = 1; tok = ""; continue }
-        if (c == "{" || c == "[") { depth++; if (depth == 2) expect_value = 0; continue }
-        if (c == "}" || c == "]") { depth--; continue }
-        if (depth != 1) continue
-        if (c == ":") { expect_value = 1; continue }
-        if (c == ",") { expect_value = 0; continue }
-        if (expect_value == 1 && c ~ /[-0-9.eE+a-z]/) {
+        if (c == "{") { depth++; expect[depth] = 0; isarr[depth] = 0; key[depth] = ""; continue }
+        if (c == "[") { depth++; expect[depth] = 1; isarr[depth] = 1; key[depth] = "[]"; continue }
+        if (c == "}" || c == "]") { depth--; if (depth == 0) exit; expect[depth] = isarr[depth]; continue }
+        if (c == ":") { expect[depth] = 1; continue }
+        if (c == ",") { expect[depth] = isarr[depth]; continue }
+        if (expect[depth] && c ~ /[-0-9.eE+a-z]/) {
           v = ""
           while (i <= n && substr(text, i, 1) ~ /[-0-9.eE+a-z]/) { v = v substr(text, i, 1); i++ }
           i--
-          if (key == want) { print v; exit }
-          expect_value = 0
+          if (path() == want) { print v; exit }
+          expect[depth] = isarr[depth]
         }
       }
     }' "$1"
@@ -87,6 +89,21 @@ json_get() {
 ratio() { awk -v a="${1:-}" -v b="${2:-}" 'BEGIN { if (a == "" || b == "" || b + 0 == 0) print "n/a"; else printf "%.2f\n", a / b }'; }
 # ge A B: "yes" if A >= B (numbers), "no" otherwise, "n/a" if missing.
 ge() { awk -v a="${1:-}" -v b="${2:-}" 'BEGIN { if (a == "" || b == "") print "n/a"; else print (a + 0 >= b + 0 ? "yes" : "no") }'; }
+# ge_angle A B: like ge, for angles in degrees computed by two programs: a difference below
+# 1e-9 deg (last-bit differences in the periodic offset arithmetic) is "yes (equal)".
+ge_angle() {
+  awk -v a="${1:-}" -v b="${2:-}" 'BEGIN {
+    if (a == "" || b == "") print "n/a"
+    else if (a - b < 1e-9 && b - a < 1e-9) print "yes (equal)"
+    else print (a + 0 >= b + 0 ? "yes" : "no") }'
+}
+# sk_below5 FILE: cells below 5 deg (sine convention) after exudation in sliverkit exude's
+# report (after.slivers_sine_below_5; below5_after if a later version flattens it).
+sk_below5() {
+  local v; v="$(json_get "$1" after.slivers_sine_below_5)"
+  [ -n "$v" ] || v="$(json_get "$1" below5_after)"
+  printf '%s' "$v"
+}
 or_na() { if [ -n "${1:-}" ]; then printf '%s' "$1"; else printf 'n/a'; fi; }
 fmt() { if [ -n "${1:-}" ]; then awk -v x="$1" -v d="${2:-3}" 'BEGIN { printf "%.*f", d, x }'; else printf 'n/a'; fi; }
 
@@ -146,7 +163,7 @@ if [ "$sk_available" = 1 ]; then
     f="$work/sliverkit_$mode.json"
     if [ "${sk_ok[$mode]}" = 1 ]; then
       sk_s[$mode]="$(json_get "$f" seconds)"; sk_after[$mode]="$(json_get "$f" min_sine_dihedral_after_deg)"
-      echo "| sliverkit exude | sine, worst-first, --check $mode | $(or_na "$(json_get "$f" vertices)") | $(fmt "${sk_s[$mode]}") | $(fmt "$(json_get "$f" min_sine_dihedral_before_deg)") | $(fmt "${sk_after[$mode]}") | $(or_na "$(json_get "$f" below5_after)") | $(ratio "$cg_s" "${sk_s[$mode]}") |"
+      echo "| sliverkit exude | sine, worst-first, --check $mode | $(or_na "$(json_get "$f" vertices)") | $(fmt "${sk_s[$mode]}") | $(fmt "$(json_get "$f" min_sine_dihedral_before_deg)") | $(fmt "${sk_after[$mode]}") | $(or_na "$(sk_below5 "$f")") | $(ratio "$cg_s" "${sk_s[$mode]}") |"
     else
       echo "| sliverkit exude | --check $mode: failed (see $work/sliverkit_$mode.err) | | | | | | |"
     fi
@@ -159,13 +176,13 @@ if [ "$sk_available" = 1 ]; then
   for mode in "${modes[@]}"; do
     [ "${sk_ok[$mode]}" = 1 ] || continue
     f="$work/sliverkit_$mode.json"
-    echo "- sliverkit --check $mode: decisions $(or_na "$(json_get "$f" decisions)"), mismatches $(or_na "$(json_get "$f" mismatches)"), total $(fmt "$(json_get "$f" seconds_total)") s"
+    echo "- sliverkit --check $mode: decisions $(or_na "$(json_get "$f" decisions)"), mismatches $(or_na "$(json_get "$f" mismatches)"), total $(fmt "$(json_get "$f" seconds_total)") s, Delaunay $(fmt "$(json_get "$f" seconds_delaunay)") s, exudation/Delaunay $(fmt "$(json_get "$f" exudation_over_delaunay)" 2), tetrahedra $(json_get "$f" before.tetrahedra) -> $(json_get "$f" after.tetrahedra), cells < 5 deg $(json_get "$f" before.slivers_sine_below_5) -> $(sk_below5 "$f")"
   done
   if [ "$cgal_ok" = 1 ] && [ -n "${sk_s[none]:-}${sk_s[cross]:-}" ]; then
     none_r="$(ratio "$cg_s" "${sk_s[none]:-}")" cross_r="$(ratio "$cg_s" "${sk_s[cross]:-}")"
     echo "- requirement --check none at least 3x faster than CGAL: $(ge "$none_r" 3) ($none_r x; goal 10x: $(ge "$none_r" 10))"
     echo "- requirement --check cross no slower than CGAL: $(ge "$cross_r" 1) ($cross_r x; goal 3x: $(ge "$cross_r" 3))"
-    echo "- requirement final min sine dihedral at least CGAL's: none $(ge "${sk_after[none]:-}" "$cg_after"), cross $(ge "${sk_after[cross]:-}" "$cg_after")"
+    echo "- requirement final min sine dihedral at least CGAL's: none $(ge_angle "${sk_after[none]:-}" "$cg_after"), cross $(ge_angle "${sk_after[cross]:-}" "$cg_after")"
   fi
 fi
 if [ "$cgal_ok" = 1 ]; then
