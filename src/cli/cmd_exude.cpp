@@ -3,6 +3,7 @@
 // pumping decision certified (--check cross), exact validation of the result, and
 // before/after statistics.
 #include "cli/command.hpp"
+#include "cli/exude_pipeline.hpp"
 #include "exudation/exude.hpp"
 #include "io/parse_number.hpp"
 #include "io/point_file.hpp"
@@ -24,18 +25,6 @@
 
 namespace sliverkit::cli {
 namespace {
-
-struct ExudeCliOptions {
-  std::string points;
-  size_t n = 0;
-  double rho0 = 1.0;
-  std::uint64_t seed = 1;
-  std::string generator = "uniform";
-  double omega0 = 0.45;
-  std::string criterion = "sigma", order = "random", check = "cross";
-  std::string weights_out, mesh_out, json_out;
-  bool json = false, quiet = false;
-};
 
 double since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -63,9 +52,6 @@ nlohmann::json summary(const quality::Statistics& s) {
 }
 
 }  // namespace
-
-/// Runs the whole exudation pipeline and returns the report (used by `exude` and `run`).
-nlohmann::json run_exudation(const ExudeCliOptions& o);
 
 nlohmann::json run_exudation(const ExudeCliOptions& o) {
   using nlohmann::json;
