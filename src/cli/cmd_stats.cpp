@@ -2,7 +2,11 @@
 // `sliverkit stats FILE`: the periodic Delaunay triangulation of a point file and its quality
 // statistics as both papers report them (quality/statistics.hpp), as a table or JSON; the
 // ratio-angle plot of the experimental paper's Fig. 3 (--plot) and the mesh with per-cell
-// fields (--mesh).  Output is deterministic: the same file gives the same bytes.
+// fields (--mesh).  Exact validation (issue 4, "--self-check") runs by default: the
+// triangulation is proved to be the periodic Delaunay triangulation of the file's points
+// (triangulation::is_delaunay_exact), and with --rho0 R its Ratio Property [R] is certified
+// exactly; a failed validation is an error (one line, exit 2, no output).  Output is
+// deterministic: the same file gives the same bytes.
 #include "cli/command.hpp"
 #include "io/mesh_writer.hpp"
 #include "io/parse_number.hpp"
@@ -10,7 +14,9 @@
 #include "quality/scatter_plot.hpp"
 #include "quality/statistics.hpp"
 #include "triangulation/periodic_triangulation.hpp"
+#include "triangulation/validate.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -25,10 +31,40 @@ struct StatsOptions {
   std::string sliver_sigma = "0.01";
   double fuzzy = 0.1;
   std::string convention = "true";
-  // HOOK(--self-check): the exact validators (triangulation/validate.hpp) go here: a
-  // `bool self_check` option, run after triangulating; its report replaces the JSON's
-  // "validation": null and a failed validation makes the command fail.
+  bool self_check = true;  ///< exact validation (default on; --no-self-check skips it)
+  double rho0 = 0;         ///< > 0: also certify Ratio Property [rho0] exactly
 };
+
+/// The exact validators' report as JSON (the "validation" key); no timings, so the output
+/// stays deterministic.
+nlohmann::json validation_json(const triangulation::ValidationReport& v,
+                               const triangulation::RadiusEdgeCertificate* rc, double rho0) {
+  nlohmann::json j = {{"ok", v.ok},
+                      {"delaunay_exact", v.ok},
+                      {"cells", v.cells},
+                      {"facets", v.facets},
+                      {"non_regular_facets", v.non_regular_facets},
+                      {"cospherical_facets", v.cospherical_facets},
+                      {"non_positive_cells", v.non_positive_cells},
+                      {"adjacency_errors", v.adjacency_errors},
+                      {"missing_vertices", v.missing_vertices},
+                      {"volume_is_one", v.volume_is_one},
+                      {"filter_failures", v.filter_failures},
+                      {"problem", v.first_problem},
+                      {"ratio_property", nullptr}};
+  if (rc) {
+    const bool ok = rc->violating.empty();
+    j["ratio_property"] = {{"rho0", rho0},
+                           {"ok", ok},
+                           {"max_radius_edge", std::sqrt(rc->max_ratio2.get_d())},
+                           {"max_radius_edge2_exact", rc->max_ratio2.get_str()},
+                           {"worst_cell", rc->worst_cell},
+                           {"violating_cells", rc->violating.size()},
+                           {"exact_evaluations", rc->exact_evaluations}};
+    j["ok"] = v.ok && ok;
+  }
+  return j;
+}
 
 std::string fuzzy_text(double x) {
   char buf[32];
@@ -77,14 +113,44 @@ int run_stats(const StatsOptions& o) {
   } catch (const triangulation::TriangulationError& e) {
     throw InputError(o.file + ": " + e.what());
   }
-  // HOOK(--self-check): validate `mesh` exactly here (is_delaunay_exact).
+  // Exact validation (issue 4, "--self-check"): the snapshot is Del S, proved exactly.
+  nlohmann::json validation = nullptr;
+  std::string validation_line;
+  if (o.self_check) {
+    const auto v = triangulation::is_delaunay_exact(mesh);
+    triangulation::RadiusEdgeCertificate rc;
+    if (o.rho0 > 0) rc = triangulation::certify_radius_edge(mesh, o.rho0);
+    validation = validation_json(v, o.rho0 > 0 ? &rc : nullptr, o.rho0);
+    if (!v.ok)
+      throw InputError(o.file + ": exact validation failed: not the periodic Delaunay triangulation: " +
+                       v.first_problem);
+    if (o.rho0 > 0 && !rc.violating.empty())
+      throw InputError(o.file + ": Ratio Property [" + fuzzy_text(o.rho0) + "] fails: " +
+                       std::to_string(rc.violating.size()) + " cells, max r/l = " +
+                       fuzzy_text(std::sqrt(rc.max_ratio2.get_d())) + " (exact (r/l)^2 = " + rc.max_ratio2.get_str() +
+                       ")");
+    validation_line = "exact validation: periodic Delaunay triangulation proved (" + std::to_string(v.facets) +
+                      " facets locally Delaunay, " + std::to_string(v.cospherical_facets) + " cospherical, " +
+                      std::to_string(v.filter_failures) + " decided by exact arithmetic; volumes sum to 1 exactly)";
+    if (o.rho0 > 0)
+      validation_line += "; Ratio Property [" + fuzzy_text(o.rho0) + "] holds exactly (max r/l = " +
+                         fuzzy_text(std::sqrt(rc.max_ratio2.get_d())) + ")";
+    validation_line += "\n";
+  }
   so.fuzzy_epsilon = o.fuzzy;
   so.keep_cells = !o.plot.empty() || !o.mesh_out.empty();
   const quality::Statistics st = quality::compute_statistics(mesh, so);
 
   // Every output is built in memory first; files are written atomically only after all of
   // them succeeded, so a failure leaves no partial output.
-  const std::string text = o.json ? quality::to_json(st, conv).dump(2) + "\n" : quality::render_statistics(st, conv);
+  std::string text;
+  if (o.json) {
+    nlohmann::json j = quality::to_json(st, conv);
+    j["validation"] = validation;
+    text = j.dump(2) + "\n";
+  } else {
+    text = quality::render_statistics(st, conv) + validation_line;
+  }
   std::string png, mesh_text;
   if (!o.plot.empty()) {
     try {
@@ -118,7 +184,14 @@ CommandRegistrar reg{
                      "which minimum dihedral angle min_dihedral_deg reports: true (zeta, experimental paper) "
                      "or folded (min(theta, 180-theta), CGAL's exuder)")
           ->capture_default_str();
-      return [o] { return run_stats(*o); };
+      sub.add_flag("--self-check,!--no-self-check", o->self_check,
+                   "exact validation: prove the triangulation is the periodic Delaunay triangulation "
+                   "(on by default; a failure exits 2)");
+      sub.add_option("--rho0", o->rho0, "also certify Ratio Property [rho0] (max r/l <= rho0) exactly");
+      return [o] {
+        if (o->rho0 < 0 || std::isnan(o->rho0)) throw InputError("--rho0 must be positive");
+        return run_stats(*o);
+      };
     }};
 
 }  // namespace

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
-# CLI contract of `sliverkit stats`: JSON keys, determinism (same bytes), the same numbers
+# CLI contract of `sliverkit stats`: JSON keys, exact validation (default on, --rho0
+# certificate), determinism (same bytes), the same numbers
 # from .pts and .xyz, --plot / --mesh outputs; malformed point files rejected with one line
 # naming file and line, exit 2, and no output file.  Usage: cli_stats.sh /path/to/sliverkit
 set -u
@@ -43,7 +44,26 @@ for key in vertices tetrahedra max_radius_edge min_sigma min_dihedral_deg radius
   check "json has \"$key\"" grep -q "\"$key\":" "$tmp/a.json"
 done
 check "json: 400 vertices" grep -Eq '"vertices": 400,?$' "$tmp/a.json"
-check "json: validation is null until --self-check" grep -q '"validation": null' "$tmp/a.json"
+# Exact validation (issue 4's "--self-check") runs by default and is reported.
+check "json: exact validation passed" grep -Eq '"delaunay_exact": true' "$tmp/a.json"
+check "json: validation ok" sh -c "grep -A40 '\"validation\": {' '$tmp/a.json' | grep -Eq '^    \"ok\": true'"
+check "json: volumes sum to 1 exactly" grep -q '"volume_is_one": true' "$tmp/a.json"
+check "json: validation reports facets" grep -Eq '"facets": [1-9][0-9]*' "$tmp/a.json"
+check "json: validation reports filter failures" grep -Eq '"filter_failures": [0-9]+' "$tmp/a.json"
+check "json: no problem" grep -q '"problem": ""' "$tmp/a.json"
+"$sk" stats "$tmp/p.xyz" --json --no-self-check >"$tmp/n.json"
+check "--no-self-check: validation is null" grep -q '"validation": null' "$tmp/n.json"
+"$sk" stats "$tmp/p.xyz" --json --self-check >"$tmp/s.json"
+check "--self-check is the default" cmp -s "$tmp/a.json" "$tmp/s.json"
+"$sk" stats "$tmp/p.xyz" >"$tmp/v.txt"
+check "table: exact validation line" grep -q '^exact validation: periodic Delaunay triangulation proved' "$tmp/v.txt"
+# issue 4's "Done when", scaled down: refined to rho0 = 1, then certified exactly.
+"$sk" points --n 300 --rho0 1 --seed 3 --out "$tmp/r.xyz" >/dev/null 2>&1
+"$sk" stats "$tmp/r.xyz" --json --rho0 1 >"$tmp/r.json"
+check "refined set: stats --rho0 1 exits 0" test $? -eq 0
+check "refined set: Ratio Property [1] certified" sh -c "grep -A8 '\"ratio_property\": {' '$tmp/r.json' | grep -q '\"ok\": true'"
+check "refined set: max_radius_edge <= 1" awk '/"max_radius_edge":/ { v = $2; sub(",", "", v); if (v + 0 > 1) bad = 1; n++ } END { exit (n > 0 && !bad) ? 0 : 1 }' "$tmp/r.json"
+expect_error "Ratio Property failure is an error" 'Ratio Property \[0\.7\] fails: [0-9]+ cells' stats "$tmp/r.xyz" --json --rho0 0.7
 "$sk" stats "$tmp/p.xyz" --json >"$tmp/b.json"
 check "deterministic JSON (same bytes)" cmp -s "$tmp/a.json" "$tmp/b.json"
 "$sk" stats "$tmp/p.pts" --json >"$tmp/c.json"
