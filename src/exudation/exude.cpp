@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "exudation/exude.hpp"
 
+#include "exudation/certified.hpp"
+
 #include "io/parse_number.hpp"
 #include "quality/tetra_quality.hpp"
 
@@ -98,14 +100,15 @@ ExudeResult exude(Mesh& mesh, const std::vector<Exact>& nn2, const ExudeOptions&
         if (w && Exact(*w) <= t_max_exact) weight = *w;
         else steps = 0, ++r.no_double_inside;
       }
-      apply_pump<double>(mesh, p, steps, weight);
+      apply_pump(mesh, p, absorbed_cells(d, steps), weight);
     } else {
-      const auto e = pump_vertex<Exact>(mesh, p, t_max_exact, o.criterion);
+      // The exact sweep: certified numbers (interval filter, exact rationals on demand).
+      const auto e = pump_vertex<Certified>(mesh, p, Certified(t_max_exact), o.criterion);
       r.counters.exact_invariant_violations += e.invariant_violations;
       const auto& iv = e.skyline[e.best];
       steps = iv.steps;
       if (e.best > 0) {
-        const auto w = weight_inside(iv.lo, iv.hi);
+        const auto w = weight_inside(iv.lo.exact(), iv.hi.exact());
         if (w) weight = *w;
         else steps = 0, ++r.no_double_inside;
       }
@@ -145,13 +148,15 @@ ExudeResult exude(Mesh& mesh, const std::vector<Exact>& nn2, const ExudeOptions&
         const auto& dv = d.skyline[d.best];
         const auto wd = d.best > 0 ? weight_inside(Exact(dv.lo), Exact(dv.hi)) : std::optional<double>(0.0);
         ++r.counters.inside;
-        const bool inside = wd && (iv.steps == 0 ? Exact(*wd) >= 0 && Exact(*wd) < iv.hi
-                                                 : Exact(*wd) > iv.lo && Exact(*wd) < iv.hi);
+        const Exact& elo = iv.lo.exact();
+        const Exact& ehi = iv.hi.exact();
+        const bool inside = wd && (iv.steps == 0 ? Exact(*wd) >= 0 && Exact(*wd) < ehi
+                                                 : Exact(*wd) > elo && Exact(*wd) < ehi);
         if (!inside) {
           ++r.counters.inside_mismatches;
           std::ostringstream os;
           os << "double weight " << (wd ? std::to_string(*wd) : std::string("none")) << " not inside the exact interval ["
-             << iv.lo << ", " << iv.hi << ")";
+             << elo << ", " << ehi << ")";
           log(p, "inside", os.str());
         }
         ++r.counters.limit;
@@ -161,8 +166,9 @@ ExudeResult exude(Mesh& mesh, const std::vector<Exact>& nn2, const ExudeOptions&
         }
       }
       if (Exact(weight) > t_max_exact) throw std::logic_error("exude: exact weight above the limit");
-      apply_pump<Exact>(mesh, p, steps, weight);
+      apply_pump(mesh, p, absorbed_cells(e, steps), weight);
     }
+    r.exact_evaluations = Certified::exact_evaluations();
     ++r.pumped;
     if (weight != 0) ++r.changed;
     ++done;

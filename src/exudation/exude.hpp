@@ -68,6 +68,7 @@ struct ExudeResult {
   size_t pumped = 0, changed = 0;
   size_t no_double_inside = 0;  ///< best interval too narrow for a double: weight kept at 0
   size_t flat_cone_cells_double = 0;
+  size_t exact_evaluations = 0;  ///< certified values the interval filter could not settle
   double seconds = 0;
 };
 

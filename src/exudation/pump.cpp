@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "exudation/pump.hpp"
 
+#include "exudation/certified.hpp"
+
 #include "geometry/vec3.hpp"
 #include "io/parse_number.hpp"
 #include "quality/tetra_quality.hpp"
@@ -16,12 +18,18 @@ namespace {
 using geometry::Sign;
 using geometry::sign_of;
 using geometry::Vec3;
+using geometry::Interval;
+/// Interval arithmetic without per-operation rounding-mode switches: valid only inside a
+/// CGAL::Protect_FPU_rounding scope (pump_vertex<Certified> holds one for its whole sweep).
+using FastInterval = CGAL::Interval_nt<false>;
 
 template <class FT>
 Vec3<FT> position(const PeriodicMesh& m, const Ref& r) {
   const auto& x = m.points[r.v];
   if constexpr (std::is_same_v<FT, double>) {
     return {x.x + r.o[0], x.y + r.o[1], x.z + r.o[2]};
+  } else if constexpr (std::is_same_v<FT, Interval> || std::is_same_v<FT, FastInterval>) {
+    return {FT(x.x) + r.o[0], FT(x.y) + r.o[1], FT(x.z) + r.o[2]};
   } else {
     return {Exact(x.x) + r.o[0], Exact(x.y) + r.o[1], Exact(x.z) + r.o[2]};
   }
@@ -53,6 +61,42 @@ FT score_of(const std::array<Vec3<FT>, 4>& v, Criterion criterion, bool* flat) {
   return q->min_dihedral(quality::DihedralConvention::folded).sin2;
 }
 
+/// Enclosure of the score (a true interval minimum over edges; flat-or-uncertain cells get
+/// the whole line, so that every comparison with them is decided exactly).
+FastInterval score_interval(const std::array<Vec3<FastInterval>, 4>& v, Criterion criterion) {
+  const FastInterval whole(-HUGE_VAL, HUGE_VAL);
+  const FastInterval d = geometry::det3(v[1] - v[0], v[2] - v[0], v[3] - v[0]);
+  if (!(d.inf() > 0)) return whole;
+  double lo = HUGE_VAL, hi = HUGE_VAL;
+  if (criterion == Criterion::sigma) {
+    for (const auto& e : quality::kEdges) {
+      const FastInterval x = squared_distance(v[e[0]], v[e[1]]);
+      lo = std::min(lo, x.inf());
+      hi = std::min(hi, x.sup());
+    }
+    if (!(lo > 0)) return whole;
+    const FastInterval l2(lo, hi);
+    return d * d / (FastInterval(36) * l2 * l2 * l2);
+  }
+  for (const auto& k : quality::kEdges) {
+    const Vec3<FastInterval> ab = v[k[1]] - v[k[0]];
+    const Vec3<FastInterval> n1 = cross(ab, v[k[2]] - v[k[0]]), n2 = cross(ab, v[k[3]] - v[k[0]]);
+    const FastInterval q = squared_norm(n1) * squared_norm(n2);
+    if (!(q.inf() > 0)) return whole;
+    FastInterval x;
+    if (criterion == Criterion::sine) {
+      x = d * d * squared_norm(ab) / q;
+    } else {
+      const FastInterval c = dot(n1, n2);
+      const FastInterval c2 = c * c / q;
+      x = c.inf() > 0 ? -c2 : (c.sup() < 0 ? c2 : FastInterval(-c2.sup(), c2.sup()));
+    }
+    lo = std::min(lo, x.inf());
+    hi = std::min(hi, x.sup());
+  }
+  return FastInterval(lo, hi);
+}
+
 template <class FT>
 FT det4(const std::array<std::array<FT, 4>, 4>& m) {
   const auto d3 = [&](int r0, int r1, int r2, int c0, int c1, int c2) {
@@ -68,9 +112,7 @@ FT det4(const std::array<std::array<FT, 4>, 4>& m) {
 template <class FT>
 class Sweep {
  public:
-  Sweep(const Mesh& mesh, int p, Criterion criterion) : mesh_(mesh), m_(mesh.data()), p_(p), criterion_(criterion) {
-    pos_p_ = position<FT>(m_, Ref{p, {0, 0, 0}});
-  }
+  Sweep(const Mesh& mesh, int p, Criterion criterion) : mesh_(mesh), m_(mesh.data()), p_(p), criterion_(criterion) {}
 
   /// p's star at weight 0: the cells incident to p, and the cells of T0 just outside it.
   void init() {
@@ -103,11 +145,24 @@ class Sweep {
   bool has_next() const { return !frontier_.empty(); }
   const FT& next_key() const { return frontier_.top().key; }
 
+  /// Combinatorial mode (replaying a known sequence of absorbed cells): no critical weights,
+  /// no scores.
+  void set_combinatorial() { combinatorial_ = true; }
+
+  /// Absorbs a given frontier cell (combinatorial replay).
+  void absorb(int cell) { absorb_entry(Entry{FT(0), cell}); }
+
   /// Absorbs the frontier cell with the smallest critical weight into C.
   PumpStep<FT> step() {
     const Entry e = frontier_.top();
-    now_ = e.key;
     frontier_.pop();
+    return absorb_entry(e);
+  }
+
+ private:
+  struct Entry;
+  PumpStep<FT> absorb_entry(const Entry& e) {
+    now_ = e.key;
     const Offset dc = frontier_shift_.at(e.cell);
     frontier_shift_.erase(e.cell);
     absorbed_.push_back({e.cell, dc});
@@ -119,7 +174,7 @@ class Sweep {
       auto it = boundary_.find(key);
       if (it != boundary_.end()) {  // the facet becomes interior to C
         if (lifetimes_) lifetimes_->push_back({it->second.cone, it->second.apex, it->second.since, e.key});
-        heights_.erase(heights_.find(it->second.score));
+        if (!combinatorial_) heights_.erase(heights_.find(it->second.score));
         boundary_.erase(it);
         continue;
       }
@@ -130,6 +185,7 @@ class Sweep {
     return {e.cell, e.key};
   }
 
+ public:
   /// Records the cone cells' lifetimes into `out` (cells alive at the end get `to` = t_max).
   void record_lifetimes(std::vector<ConeLifetime<FT>>* out) { lifetimes_ = out; }
   void close_lifetimes(const FT& t_max) {
@@ -177,41 +233,84 @@ class Sweep {
     return k;
   }
 
+  FT score(const std::array<Ref, 4>& cone) {
+    if constexpr (std::is_same_v<FT, Certified>) {
+      std::array<Vec3<FastInterval>, 4> vi;
+      for (int i = 0; i < 4; ++i) vi[i] = position<FastInterval>(m_, cone[i]);
+      const PeriodicMesh* m = &m_;
+      const Criterion crit = criterion_;
+      const FastInterval si = score_interval(vi, crit);
+      return Certified(Interval(si.inf(), si.sup()), [m, cone, crit] {
+        std::array<Vec3<Exact>, 4> v;
+        for (int i = 0; i < 4; ++i) v[i] = position<Exact>(*m, cone[i]);
+        bool flat = false;
+        return score_of(v, crit, &flat);
+      });
+    } else {
+      std::array<Vec3<FT>, 4> v;
+      for (int i = 0; i < 4; ++i) v[i] = position<FT>(m_, cone[i]);
+      bool flat = false;
+      const FT sc = score_of(v, criterion_, &flat);
+      if (flat) ++flat_;
+      return sc;
+    }
+  }
+
   void add_boundary(const std::array<Ref, 4>& cone, int apex, int outer, const Offset& outer_shift) {
-    std::array<Vec3<FT>, 4> v;
-    for (int i = 0; i < 4; ++i) v[i] = position<FT>(m_, cone[i]);
-    bool flat = false;
-    const FT score = score_of(v, criterion_, &flat);
-    if (flat) ++flat_;
-    heights_.insert(score);
-    boundary_[facet_key(cone, apex)] = {cone, apex, outer, outer_shift, score, now_};
+    const FT sc = combinatorial_ ? FT(0) : score(cone);
+    if (!combinatorial_) heights_.insert(sc);
+    boundary_[facet_key(cone, apex)] = {cone, apex, outer, outer_shift, sc, now_};
     if (in_c_.count(outer) || frontier_shift_.count(outer)) return;
     frontier_shift_[outer] = outer_shift;
-    frontier_.push({critical_weight(outer, outer_shift), outer});
+    if (!combinatorial_) frontier_.push({critical_weight(outer, outer_shift), outer});
   }
 
   /// pi(p, c) = |p - z_c|^2 - Z_c^2 for the orthosphere (z_c, Z_c^2) of cell c: with
   /// e_i = x_i - p and c_i = |e_i|^2 - w_i, (y = z - p, kappa) solves 2 e_i . y - kappa = c_i.
-  FT critical_weight(int c, const Offset& shift) const {
-    std::array<std::array<FT, 4>, 4> a, ac;
-    std::array<Vec3<FT>, 4> e;
+  template <class T>
+  static T critical_weight_in(const Mesh& mesh, int p, int c, const Offset& shift) {
+    const Vec3<T> pp = position<T>(mesh.data(), Ref{p, {0, 0, 0}});
+    std::array<std::array<T, 4>, 4> a, ac;
     for (int i = 0; i < 4; ++i) {
-      const Ref r = mesh_.ref(c, i, shift);
-      e[i] = position<FT>(m_, r) - pos_p_;
-      const FT ci = FT(squared_norm(e[i]) - FT(mesh_.weight(r.v)));
-      a[i] = {FT(2 * e[i].x), FT(2 * e[i].y), FT(2 * e[i].z), FT(-1)};
+      const Ref r = mesh.ref(c, i, shift);
+      const Vec3<T> e = position<T>(mesh.data(), r) - pp;
+      const T ci = T(squared_norm(e) - T(mesh.weight(r.v)));
+      a[i] = {T(2 * e.x), T(2 * e.y), T(2 * e.z), T(-1)};
       ac[i] = {a[i][0], a[i][1], a[i][2], ci};
     }
-    const FT den = det4(a);
+    const T den = det4(a);
     if (sign_of(den) == Sign::zero) throw std::logic_error("pump: a flat cell in the triangulation");
-    return FT(det4(ac) / den);
+    return T(det4(ac) / den);
+  }
+
+  FT critical_weight(int c, const Offset& shift) const {
+    if constexpr (std::is_same_v<FT, Certified>) {
+      const Mesh* mesh = &mesh_;
+      const int p = p_;
+      // The enclosure may be unbounded (a denominator straddling 0): comparisons then fall
+      // back to the exact value.
+      FastInterval iv(-HUGE_VAL, HUGE_VAL);
+      const Vec3<FastInterval> pp = position<FastInterval>(m_, Ref{p_, {0, 0, 0}});
+      std::array<std::array<FastInterval, 4>, 4> a, ac;
+      for (int i = 0; i < 4; ++i) {
+        const Ref r = mesh_.ref(c, i, shift);
+        const Vec3<FastInterval> e = position<FastInterval>(m_, r) - pp;
+        const FastInterval ci = squared_norm(e) - FastInterval(mesh_.weight(r.v));
+        a[i] = {2 * e.x, 2 * e.y, 2 * e.z, FastInterval(-1)};
+        ac[i] = {a[i][0], a[i][1], a[i][2], ci};
+      }
+      const FastInterval den = det4(a);
+      if (den.inf() > 0 || den.sup() < 0) iv = det4(ac) / den;
+      return Certified(Interval(iv.inf(), iv.sup()), [mesh, p, c, shift] { return critical_weight_in<Exact>(*mesh, p, c, shift); });
+    } else {
+      return critical_weight_in<FT>(mesh_, p_, c, shift);
+    }
   }
 
   const Mesh& mesh_;
   const PeriodicMesh& m_;
   int p_;
   Criterion criterion_;
-  Vec3<FT> pos_p_;
   std::vector<std::pair<int, Offset>> star_, absorbed_;
   std::map<std::array<Ref, 3>, BoundaryFacet> boundary_;
   std::multiset<FT> heights_;
@@ -221,6 +320,7 @@ class Sweep {
   size_t flat_ = 0;
   FT now_ = FT(0);
   std::vector<ConeLifetime<FT>>* lifetimes_ = nullptr;
+  bool combinatorial_ = false;
 };
 
 }  // namespace
@@ -245,6 +345,9 @@ template <class FT>
 PumpTrajectory<FT> pump_vertex(const Mesh& mesh, int p, const FT& t_max, Criterion criterion,
                                bool record_lifetimes) {
   if (mesh.weight(p) != 0) throw std::logic_error("pump_vertex: the vertex must be at weight 0");
+  // Certified sweeps do their interval arithmetic in one rounding-mode scope (upward).
+  std::optional<CGAL::Protect_FPU_rounding<true>> rounding;
+  if constexpr (std::is_same_v<FT, Certified>) rounding.emplace();
   Sweep<FT> sweep(mesh, p, criterion);
   PumpTrajectory<FT> tr;
   if (record_lifetimes) sweep.record_lifetimes(&tr.lifetimes);
@@ -256,7 +359,7 @@ PumpTrajectory<FT> pump_vertex(const Mesh& mesh, int p, const FT& t_max, Criteri
   int steps = 0;
   FT last_key(0);
   bool first = true;
-  while (sweep.has_next() && sign_of(FT(sweep.next_key() - t_max)) == Sign::negative) {
+  while (sweep.has_next() && sweep.next_key() < t_max) {
     const FT h = sweep.height();
     const PumpStep<FT> s = sweep.step();
     if (!first && s.key < last_key) ++tr.invariant_violations;
@@ -285,6 +388,7 @@ PumpTrajectory<FT> pump_vertex(const Mesh& mesh, int p, const FT& t_max, Criteri
 }
 
 template PumpTrajectory<double> pump_vertex(const Mesh&, int, const double&, Criterion, bool);
+template PumpTrajectory<Certified> pump_vertex(const Mesh&, int, const Certified&, Criterion, bool);
 template PumpTrajectory<Exact> pump_vertex(const Mesh&, int, const Exact&, Criterion, bool);
 
 std::optional<double> weight_inside(const Exact& lo, const Exact& hi) {
@@ -297,11 +401,11 @@ std::optional<double> weight_inside(const Exact& lo, const Exact& hi) {
   return std::nullopt;
 }
 
-template <class FT>
-void apply_pump(Mesh& mesh, int p, int steps, double weight) {
-  Sweep<FT> sweep(mesh, p, Criterion::sigma);
+void apply_pump(Mesh& mesh, int p, const std::vector<int>& absorbed, double weight) {
+  Sweep<double> sweep(mesh, p, Criterion::sigma);
+  sweep.set_combinatorial();
   sweep.init();
-  for (int i = 0; i < steps; ++i) sweep.step();
+  for (int c : absorbed) sweep.absorb(c);
   std::vector<PeriodicCell> created;
   struct OuterLink {
     int outer, k;
@@ -366,8 +470,6 @@ void apply_pump(Mesh& mesh, int p, int steps, double weight) {
   mesh.set_weight(p, weight);
 }
 
-template void apply_pump<double>(Mesh&, int, int, double);
-template void apply_pump<Exact>(Mesh&, int, int, double);
 
 double sigma_of(const std::array<geometry::Vec3<Exact>, 4>& t) {
   auto q = quality::tetra_quality(t);

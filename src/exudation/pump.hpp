@@ -86,11 +86,18 @@ PumpTrajectory<FT> pump_vertex(const Mesh& mesh, int p, const FT& t_max, Criteri
 /// For the first interval [0, t_1) the weight 0 itself (no change) is used.
 std::optional<double> weight_inside(const Exact& lo, const Exact& hi);
 
-/// Applies the state after `steps` pops of the sweep: p's star becomes the cone over the
-/// boundary of C, and p's weight becomes `weight`.  The sweep is replayed in FT: Exact keeps
-/// the mesh exactly the regular triangulation; double is the uncertified fast path.
+/// Applies a pump: the cells `absorbed` (in the sweep's order, the first steps of a
+/// trajectory) join C, p's star becomes the cone over the boundary of C, and p's weight
+/// becomes `weight`.  Purely combinatorial: the decisions were taken by the sweep.
+void apply_pump(Mesh& mesh, int p, const std::vector<int>& absorbed, double weight);
+
+/// The first `steps` absorbed cells of a trajectory.
 template <class FT>
-void apply_pump(Mesh& mesh, int p, int steps, double weight);
+std::vector<int> absorbed_cells(const PumpTrajectory<FT>& tr, int steps) {
+  std::vector<int> out;
+  for (int i = 0; i < steps && i < static_cast<int>(tr.steps.size()); ++i) out.push_back(tr.steps[i].cell);
+  return out;
+}
 
 /// The score of a cell in double and exactly (for reports): sigma, true min dihedral in
 /// degrees, folded min dihedral in degrees.

@@ -6,6 +6,7 @@
 // lower than weight 0's; the Weight Property holds exactly; runs are bit-reproducible;
 // the mismatch counter fires on a deliberately corrupted fast path; degenerate (lattice)
 // input stays exactly regular.
+#include "exudation/certified.hpp"
 #include "exudation/exude.hpp"
 #include "exudation/pump.hpp"
 #include "geometry/existence_interval.hpp"
@@ -200,4 +201,29 @@ TEST_CASE("degenerate input: a perfect lattice (cospherical everywhere) stays ex
     REQUIRE(v.ok);
     REQUIRE(triangulation::check_weight_property(del, r.weights, 0.45).ok);
   }
+}
+
+TEST_CASE("the certified sweep (interval filter + exact fallback) takes the exact sweep's decisions",
+          "[exudation][certified]") {
+  const auto pts = refined_points(sliverkit::testing::test_seed("certified_vs_exact"), 150);
+  const auto del = triangulation::periodic_delaunay(pts);
+  const auto nn2 = triangulation::nearest_neighbour_distance2(del);
+  Mesh mesh(del);
+  size_t compared = 0;
+  for (auto crit : {Criterion::sigma, Criterion::zeta, Criterion::sine})
+    for (int p = 0; p < 60; p += 3) {
+      const Exact t_max = Exact(0.45) * Exact(0.45) * nn2[p];
+      const auto e = pump_vertex<Exact>(mesh, p, t_max, crit);
+      const auto c = pump_vertex<Certified>(mesh, p, Certified(t_max), crit);
+      REQUIRE(e.steps.size() == c.steps.size());
+      for (size_t i = 0; i < e.steps.size(); ++i) {
+        REQUIRE(e.steps[i].cell == c.steps[i].cell);
+        REQUIRE(e.steps[i].key == c.steps[i].key.exact());
+      }
+      REQUIRE(e.skyline.size() == c.skyline.size());
+      for (size_t i = 0; i < e.skyline.size(); ++i) REQUIRE(e.skyline[i].height == c.skyline[i].height.exact());
+      REQUIRE(e.best == c.best);
+      ++compared;
+    }
+  CHECK(compared == 60);
 }
