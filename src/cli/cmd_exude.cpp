@@ -5,6 +5,7 @@
 #include "cli/command.hpp"
 #include "cli/exude_pipeline.hpp"
 #include "exudation/exude.hpp"
+#include "io/mesh_writer.hpp"
 #include "io/parse_number.hpp"
 #include "io/point_file.hpp"
 #include "pointsets/generators.hpp"
@@ -66,6 +67,14 @@ nlohmann::json run_exudation(const ExudeCliOptions& o) {
   if (!(o.omega0 > 0 && o.omega0 < 0.5)) throw InputError("--omega0 must lie in (0, 1/2)");
   eo.omega0 = o.omega0;
   eo.seed = o.seed;
+  io::MeshFormat mesh_format{};
+  if (!o.mesh_out.empty()) {
+    try {
+      mesh_format = io::mesh_format_from_path(o.mesh_out);
+    } catch (const io::MeshFormatError& e) {
+      throw InputError(std::string("--mesh: ") + e.what());
+    }
+  }
   json r;
   const auto t_total = std::chrono::steady_clock::now();
   std::vector<geometry::Vec3<double>> pts;
@@ -138,7 +147,9 @@ nlohmann::json run_exudation(const ExudeCliOptions& o) {
                      {"weight_property_exact", wp.ok},
                      {"max_weight_usage", wp.max_usage.get_d()},
                      {"seconds", since(t0)}};
-  const auto after = quality::compute_statistics(after_mesh);
+  quality::StatisticsOptions after_options;
+  after_options.keep_cells = !o.mesh_out.empty();  // per-cell fields for --mesh
+  const auto after = quality::compute_statistics(after_mesh, after_options);
   r["vertices"] = del.points.size();
   r["criterion"] = o.criterion;
   r["order"] = o.order;
@@ -175,6 +186,7 @@ nlohmann::json run_exudation(const ExudeCliOptions& o) {
   r["seconds_total"] = since(t_total);
   r["exudation_over_delaunay"] = res.seconds / std::max(1e-9, r["seconds_delaunay"].get<double>());
   if (!o.weights_out.empty()) write_file_atomically(o.weights_out, weights_file(res.weights));
+  if (!o.mesh_out.empty()) write_file_atomically(o.mesh_out, io::format_mesh(after_mesh, after.cells, mesh_format));
   if (!o.json_out.empty()) write_file_atomically(o.json_out, r.dump(2) + "\n");
   if (!v.ok || !wp.ok) throw InputError("exact validation of the exuded triangulation failed: " + v.first_problem);
   return r;
@@ -224,6 +236,8 @@ CommandRegistrar reg{
       sub.add_option("--order", o->order, "input | random | worst-first")->capture_default_str();
       sub.add_option("--check", o->check, "exact | cross | none")->capture_default_str();
       sub.add_option("--weights", o->weights_out, "write the final weights (hex floats, bit-exact)");
+      sub.add_option("--mesh", o->mesh_out,
+                     "write the final weighted triangulation as Medit .mesh or VTK .vtu (per-cell sigma, zeta, r/l)");
       sub.add_option("--report", o->json_out, "write the JSON report to this file");
       sub.add_flag("--json", o->json, "print the JSON report");
       sub.add_flag("--quiet", o->quiet, "no progress on stderr");
