@@ -142,10 +142,12 @@ fi
 
 # ---- the table ----
 rev="$(git -C "$repo" rev-parse --short HEAD 2>/dev/null || echo unknown)"
+dirty="$(git -C "$repo" status --porcelain -- src 2>/dev/null | wc -l)"
+skver="$("$sk" --version 2>/dev/null | head -1)"
 cpu="$(grep -m1 'model name' /proc/cpuinfo 2>/dev/null | sed 's/.*: //')"
 echo
 echo "Head-to-head, identical input: \`sliverkit points --n $n --rho0 $rho0 --seed $seed\` ($npts points);"
-echo "git $rev; $(nproc 2>/dev/null || echo '?') cores ${cpu:+($cpu)}; $(date -u +%Y-%m-%dT%H:%MZ)."
+echo "git HEAD $rev (uncommitted changes in src/: $dirty); binary: ${skver:-unknown}; $(nproc 2>/dev/null || echo '?') cores ${cpu:+($cpu)}; $(date -u +%Y-%m-%dT%H:%MZ)."
 echo
 echo "| tool | mode | vertices | exudation s | min sine dihedral before (deg) | after (deg) | cells < 5 deg after | speed CGAL/this |"
 echo "|---|---|---:|---:|---:|---:|---:|---:|"
