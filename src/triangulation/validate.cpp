@@ -128,6 +128,43 @@ FacetKey facet_key(std::array<Ref, 3> refs, Offset* base) {
   return key;
 }
 
+/// Pairs the facets of the cells by facet matching: calls on_pair(ci, i, cj, j, opp) for every
+/// facet shared by cell ci (opposite its vertex i) and cell cj (opposite j), with opp the
+/// offset of cj's vertex j in ci's frame.  Returns the number of unmatched facets.
+template <class OnPair>
+size_t pair_facets(const PeriodicMesh& mesh, OnPair on_pair) {
+  std::unordered_map<FacetKey, std::pair<int, int>, FacetKeyHash> first_side;
+  first_side.reserve(mesh.cells.size() * 2 + 16);
+  for (size_t ci = 0; ci < mesh.cells.size(); ++ci) {
+    const auto& c = mesh.cells[ci];
+    for (int i = 0; i < 4; ++i) {
+      std::array<Ref, 3> refs;
+      for (int j = 0, n = 0; j < 4; ++j)
+        if (j != i) refs[n++] = {c.vertex[j], c.offset[j]};
+      Offset base;
+      const FacetKey key = facet_key(refs, &base);
+      auto it = first_side.find(key);
+      if (it == first_side.end()) {
+        first_side.emplace(key, std::make_pair(static_cast<int>(ci), i));
+        continue;
+      }
+      const auto [cj, j] = it->second;
+      first_side.erase(it);
+      const auto& d = mesh.cells[cj];
+      // The other cell's frame differs by the offset of the facet's smallest ref.
+      std::array<Ref, 3> drefs;
+      for (int a = 0, n = 0; a < 4; ++a)
+        if (a != j) drefs[n++] = {d.vertex[a], d.offset[a]};
+      Offset dbase;
+      facet_key(drefs, &dbase);
+      const Offset opp{d.offset[j][0] + base[0] - dbase[0], d.offset[j][1] + base[1] - dbase[1],
+                       d.offset[j][2] + base[2] - dbase[2]};
+      on_pair(static_cast<int>(ci), i, cj, j, opp);
+    }
+  }
+  return first_side.size();
+}
+
 ValidationReport validate(const PeriodicMesh& mesh) {
   ValidationReport r;
   r.cells = mesh.cells.size();
@@ -157,59 +194,35 @@ ValidationReport validate(const PeriodicMesh& mesh) {
   for (char v : is_vertex) r.missing_vertices += v ? 0 : 1;
 
   // Adjacency by facet matching, then the local regularity of each shared facet.
-  std::unordered_map<FacetKey, std::pair<int, int>, FacetKeyHash> first_side;
-  first_side.reserve(mesh.cells.size() * 2 + 16);
-  for (size_t ci = 0; ci < mesh.cells.size(); ++ci) {
+  const size_t unmatched = pair_facets(mesh, [&](int ci, int i, int cj, int j, const Offset& opp) {
     const auto& c = mesh.cells[ci];
-    for (int i = 0; i < 4; ++i) {
-      std::array<Ref, 3> refs;
-      for (int j = 0, n = 0; j < 4; ++j)
-        if (j != i) refs[n++] = {c.vertex[j], c.offset[j]};
-      Offset base;
-      const FacetKey key = facet_key(refs, &base);
-      auto it = first_side.find(key);
-      if (it == first_side.end()) {
-        first_side.emplace(key, std::make_pair(static_cast<int>(ci), i));
-        continue;
-      }
-      const auto [cj, j] = it->second;
-      first_side.erase(it);
-      const auto& d = mesh.cells[cj];
-      // The other cell's frame differs by the offset of the facet's smallest ref.
-      std::array<Ref, 3> drefs;
-      for (int a = 0, n = 0; a < 4; ++a)
-        if (a != j) drefs[n++] = {d.vertex[a], d.offset[a]};
-      Offset dbase;
-      facet_key(drefs, &dbase);
-      const Offset shift{base[0] - dbase[0], base[1] - dbase[1], base[2] - dbase[2]};
-      const Offset opp{d.offset[j][0] + shift[0], d.offset[j][1] + shift[1], d.offset[j][2] + shift[2]};
-      // Agreement with the snapshot's (CGAL's) adjacency.
-      if (c.neighbor[i] != static_cast<int>(cj) || c.opposite_vertex[i] != d.vertex[j] || c.opposite_offset[i] != opp) {
-        ++r.adjacency_errors;
-        note("cell " + std::to_string(ci) + ": stored neighbour across facet " + std::to_string(i) +
-             " disagrees with the facet matching");
-      }
-      const std::array<Ref, 5> five{Ref{c.vertex[0], c.offset[0]}, Ref{c.vertex[1], c.offset[1]},
-                                    Ref{c.vertex[2], c.offset[2]}, Ref{c.vertex[3], c.offset[3]},
-                                    Ref{d.vertex[j], opp}};
-      int s = power_sign_filtered(mesh, five);
-      if (s == 2) {
-        ++r.filter_failures;
-        s = power_sign_exact(im, five);
-      }
-      ++r.facets;
-      if (s < 0) {
-        ++r.non_regular_facets;
-        note("facet " + std::to_string(i) + " of cell " + std::to_string(ci) +
-             " is not locally regular (the opposite vertex lies inside the orthosphere)");
-      } else if (s == 0) {
-        ++r.cospherical_facets;
-      }
+    const auto& d = mesh.cells[cj];
+    // Agreement with the snapshot's (CGAL's) adjacency.
+    if (c.neighbor[i] != cj || c.opposite_vertex[i] != d.vertex[j] || c.opposite_offset[i] != opp) {
+      ++r.adjacency_errors;
+      note("cell " + std::to_string(ci) + ": stored neighbour across facet " + std::to_string(i) +
+           " disagrees with the facet matching");
     }
-  }
-  if (!first_side.empty()) {
-    r.adjacency_errors += first_side.size();
-    note(std::to_string(first_side.size()) + " facets are not shared by two cells");
+    const std::array<Ref, 5> five{Ref{c.vertex[0], c.offset[0]}, Ref{c.vertex[1], c.offset[1]},
+                                  Ref{c.vertex[2], c.offset[2]}, Ref{c.vertex[3], c.offset[3]},
+                                  Ref{d.vertex[j], opp}};
+    int s = power_sign_filtered(mesh, five);
+    if (s == 2) {
+      ++r.filter_failures;
+      s = power_sign_exact(im, five);
+    }
+    ++r.facets;
+    if (s < 0) {
+      ++r.non_regular_facets;
+      note("facet " + std::to_string(i) + " of cell " + std::to_string(ci) +
+           " is not locally regular (the opposite vertex lies inside the orthosphere)");
+    } else if (s == 0) {
+      ++r.cospherical_facets;
+    }
+  });
+  if (unmatched > 0) {
+    r.adjacency_errors += unmatched;
+    note(std::to_string(unmatched) + " facets are not shared by two cells");
   }
   r.ok = r.non_regular_facets == 0 && r.non_positive_cells == 0 && r.adjacency_errors == 0 && r.volume_is_one &&
          !mesh.cells.empty();
@@ -246,38 +259,27 @@ bool same_cells(const PeriodicMesh& a, const PeriodicMesh& b, size_t* difference
 }
 
 size_t rebuild_adjacency(PeriodicMesh& mesh) {
-  std::unordered_map<FacetKey, std::pair<int, int>, FacetKeyHash> first_side;
-  for (size_t ci = 0; ci < mesh.cells.size(); ++ci) {
-    auto& c = mesh.cells[ci];
-    for (int i = 0; i < 4; ++i) {
-      std::array<Ref, 3> refs;
-      for (int j = 0, n = 0; j < 4; ++j)
-        if (j != i) refs[n++] = {c.vertex[j], c.offset[j]};
-      Offset base;
-      const FacetKey key = facet_key(refs, &base);
-      auto it = first_side.find(key);
-      if (it == first_side.end()) {
-        first_side.emplace(key, std::make_pair(static_cast<int>(ci), i));
-        continue;
-      }
-      const auto [cj, j] = it->second;
-      first_side.erase(it);
-      auto& d = mesh.cells[cj];
-      std::array<Ref, 3> drefs;
-      for (int a = 0, n = 0; a < 4; ++a)
-        if (a != j) drefs[n++] = {d.vertex[a], d.offset[a]};
-      Offset dbase;
-      facet_key(drefs, &dbase);
-      const Offset shift{base[0] - dbase[0], base[1] - dbase[1], base[2] - dbase[2]};
-      c.neighbor[i] = cj;
-      c.opposite_vertex[i] = d.vertex[j];
-      c.opposite_offset[i] = {d.offset[j][0] + shift[0], d.offset[j][1] + shift[1], d.offset[j][2] + shift[2]};
-      d.neighbor[j] = static_cast<int>(ci);
-      d.opposite_vertex[j] = c.vertex[i];
-      d.opposite_offset[j] = {c.offset[i][0] - shift[0], c.offset[i][1] - shift[1], c.offset[i][2] - shift[2]};
-    }
+  struct Link {
+    int ci, i, cj, j;
+    Offset opp;
+  };
+  std::vector<Link> links;
+  const size_t unmatched = pair_facets(mesh, [&](int ci, int i, int cj, int j, const Offset& opp) {
+    links.push_back({ci, i, cj, j, opp});
+  });
+  for (const auto& l : links) {
+    auto& c = mesh.cells[l.ci];
+    auto& d = mesh.cells[l.cj];
+    // the same translation maps cj's frame into ci's: apply its inverse to c's vertex
+    const Offset shift{l.opp[0] - d.offset[l.j][0], l.opp[1] - d.offset[l.j][1], l.opp[2] - d.offset[l.j][2]};
+    c.neighbor[l.i] = l.cj;
+    c.opposite_vertex[l.i] = d.vertex[l.j];
+    c.opposite_offset[l.i] = l.opp;
+    d.neighbor[l.j] = l.ci;
+    d.opposite_vertex[l.j] = c.vertex[l.i];
+    d.opposite_offset[l.j] = {c.offset[l.i][0] - shift[0], c.offset[l.i][1] - shift[1], c.offset[l.i][2] - shift[2]};
   }
-  return first_side.size();
+  return unmatched;
 }
 
 ValidationReport is_delaunay_exact(const PeriodicMesh& mesh) {
