@@ -67,6 +67,8 @@ nlohmann::json run_exudation(const ExudeCliOptions& o) {
   if (!(o.omega0 > 0 && o.omega0 < 0.5)) throw InputError("--omega0 must lie in (0, 1/2)");
   eo.omega0 = o.omega0;
   eo.seed = o.seed;
+  if (o.passes < 1 || o.passes > 1000) throw InputError("--passes must lie in [1, 1000]");
+  eo.passes = o.passes;
   io::MeshFormat mesh_format{};
   if (!o.mesh_out.empty()) {
     try {
@@ -179,6 +181,10 @@ nlohmann::json run_exudation(const ExudeCliOptions& o) {
                             {"limit_mismatches", c.limit_mismatches},
                             {"exact_invariant_violations", c.exact_invariant_violations}};
   for (const auto& m : res.log) r["mismatch_log"].push_back({{"vertex", m.vertex}, {"kind", m.kind}, {"detail", m.detail}});
+  r["passes"] = o.passes;
+  r["passes_run"] = res.passes_run;
+  r["changed_per_pass"] = res.changed_per_pass;
+  r["beyond_the_papers"] = o.passes > 1;
   r["weights_changed"] = res.changed;
   r["fraction_weights_changed"] = del.points.empty() ? 0.0 : double(res.changed) / del.points.size();
   r["no_double_inside"] = res.no_double_inside;
@@ -239,6 +245,10 @@ CommandRegistrar reg{
       sub.add_option("--mesh", o->mesh_out,
                      "write the final weighted triangulation as Medit .mesh or VTK .vtu (per-cell sigma, zeta, r/l)");
       sub.add_option("--report", o->json_out, "write the JSON report to this file");
+      sub.add_option("--passes", o->passes,
+                     "passes over the vertices; 1 = the papers' single pass; more = BEYOND THE PAPERS: "
+                     "re-pump upward from the current weights until a pass changes nothing")
+          ->capture_default_str();
       sub.add_flag("--json", o->json, "print the JSON report");
       sub.add_flag("--quiet", o->quiet, "no progress on stderr");
       return [o] {

@@ -21,6 +21,7 @@ struct ExudeCliOptions {
   std::string criterion = "sigma", order = "random", check = "cross";
   std::string weights_out, mesh_out, json_out;
   bool json = false, quiet = false;
+  int passes = 1;  ///< 1: the papers' single pass; more: beyond the papers (re-pumping upward)
 };
 
 

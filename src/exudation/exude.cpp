@@ -79,7 +79,11 @@ ExudeResult exude(Mesh& mesh, const std::vector<Exact>& nn2, const ExudeOptions&
     if (mesh.weight(static_cast<int>(v)) != 0) throw std::invalid_argument("exude: all weights must start at 0");
   ExudeResult r;
   const auto t0 = std::chrono::steady_clock::now();
+  if (o.passes < 1) throw std::invalid_argument("passes must be at least 1");
+  for (int pass = 1; pass <= o.passes; ++pass) {
+  // Later passes: worst first by the current mesh (random/input orders keep their order).
   const std::vector<int> order = schedule(mesh, o.order, o.seed, o.criterion);
+  size_t changed_before = r.changed;
   const Exact w0 = Exact(o.omega0) * Exact(o.omega0);
   const auto log = [&](int p, const char* kind, const std::string& detail) {
     if (r.log.size() < 100) r.log.push_back({p, kind, describe(mesh, p) + ": " + detail});
@@ -89,7 +93,8 @@ ExudeResult exude(Mesh& mesh, const std::vector<Exact>& nn2, const ExudeOptions&
     const Exact t_max_exact = w0 * nn2[p];
     const double t_max_double = io::nearest_double(t_max_exact);
     int steps = 0;
-    double weight = 0;
+    const double current = mesh.weight(p);
+    double weight = current;
     if (o.check == Check::none) {
       const auto d = pump_vertex<double>(mesh, p, t_max_double, o.criterion);
       r.flat_cone_cells_double += d.flat_cone_cells;
@@ -146,11 +151,11 @@ ExudeResult exude(Mesh& mesh, const std::vector<Exact>& nn2, const ExudeOptions&
         }
         // The double path's weight, checked exactly against the exact interval and limit.
         const auto& dv = d.skyline[d.best];
-        const auto wd = d.best > 0 ? weight_inside(Exact(dv.lo), Exact(dv.hi)) : std::optional<double>(0.0);
+        const auto wd = d.best > 0 ? weight_inside(Exact(dv.lo), Exact(dv.hi)) : std::optional<double>(current);
         ++r.counters.inside;
         const Exact& elo = iv.lo.exact();
         const Exact& ehi = iv.hi.exact();
-        const bool inside = wd && (iv.steps == 0 ? Exact(*wd) >= 0 && Exact(*wd) < ehi
+        const bool inside = wd && (iv.steps == 0 ? Exact(*wd) >= elo && Exact(*wd) < ehi
                                                  : Exact(*wd) > elo && Exact(*wd) < ehi);
         if (!inside) {
           ++r.counters.inside_mismatches;
@@ -170,9 +175,13 @@ ExudeResult exude(Mesh& mesh, const std::vector<Exact>& nn2, const ExudeOptions&
     }
     r.exact_evaluations = Certified::exact_evaluations();
     ++r.pumped;
-    if (weight != 0) ++r.changed;
+    if (weight != current) ++r.changed;
     ++done;
-    if (o.progress && (done % 1000 == 0 || done == order.size())) o.progress(done, order.size());
+    if (o.progress && (done % 1000 == 0 || done == order.size() * o.passes)) o.progress(done, order.size() * o.passes);
+  }
+  r.passes_run = pass;
+  r.changed_per_pass.push_back(r.changed - changed_before);
+  if (r.changed == changed_before) break;
   }
   r.weights = mesh.data().weights;
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

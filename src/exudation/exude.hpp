@@ -35,6 +35,11 @@ struct ExudeOptions {
   Order order = Order::random;
   std::uint64_t seed = 1;
   Check check = Check::cross;
+  /// Passes over the vertices.  1 = the papers' single pass ("pumping each vertex once is
+  /// enough").  More passes are BEYOND THE PAPERS: each re-pumps every vertex upward from its
+  /// current weight (as CGAL's exuder does), worst first by the current mesh, and stops early
+  /// when a pass changes no weight.
+  int passes = 1;
   std::function<void(size_t done, size_t total)> progress;  ///< called now and then
   /// Test hook: corrupts the double path's critical weights (to show the mismatch counter
   /// fires).  Never set by the command line.
@@ -66,14 +71,16 @@ struct ExudeResult {
   DecisionCounters counters;
   std::vector<MismatchRecord> log;  ///< the first mismatches (at most 100)
   size_t pumped = 0, changed = 0;
+  int passes_run = 0;
+  std::vector<size_t> changed_per_pass;
   size_t no_double_inside = 0;  ///< best interval too narrow for a double: weight kept at 0
   size_t flat_cone_cells_double = 0;
   size_t exact_evaluations = 0;  ///< certified values the interval filter could not settle
   double seconds = 0;
 };
 
-/// Pumps every vertex once (the papers' single pass).  `nn2[v]` = N(v)^2, exact.  All weights
-/// must be 0 at the start.
+/// Pumps every vertex once per pass (one pass: the papers' algorithm).  `nn2[v]` = N(v)^2,
+/// exact.  All weights must be 0 at the start.
 ExudeResult exude(Mesh& mesh, const std::vector<Exact>& nn2, const ExudeOptions& options);
 
 /// The vertex schedule for an order.

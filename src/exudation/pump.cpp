@@ -344,7 +344,6 @@ const char* to_string(Criterion c) {
 template <class FT>
 PumpTrajectory<FT> pump_vertex(const Mesh& mesh, int p, const FT& t_max, Criterion criterion,
                                bool record_lifetimes) {
-  if (mesh.weight(p) != 0) throw std::logic_error("pump_vertex: the vertex must be at weight 0");
   // Certified sweeps do their interval arithmetic in one rounding-mode scope (upward).
   std::optional<CGAL::Protect_FPU_rounding<true>> rounding;
   if constexpr (std::is_same_v<FT, Certified>) rounding.emplace();
@@ -355,7 +354,12 @@ PumpTrajectory<FT> pump_vertex(const Mesh& mesh, int p, const FT& t_max, Criteri
   tr.vertex = p;
   tr.t_max = t_max;
   tr.star_cells = sweep.star_size();
-  FT lo(0);
+  // The sweep starts at p's current weight w (0 in the papers' single pass): the current star
+  // is C(w), and every frontier key exceeds w.
+  FT w(0);
+  if constexpr (std::is_same_v<FT, double>) w = mesh.weight(p);
+  else w = FT(Exact(mesh.weight(p)));
+  FT lo = w;
   int steps = 0;
   FT last_key(0);
   bool first = true;
@@ -365,9 +369,10 @@ PumpTrajectory<FT> pump_vertex(const Mesh& mesh, int p, const FT& t_max, Criteri
     if (!first && s.key < last_key) ++tr.invariant_violations;
     first = false;
     last_key = s.key;
-    // Keys below 0 (cells in conflict with p at weight 0) cannot occur in a regular
-    // triangulation with p at weight 0; they would be absorbed "before" the sweep starts.
-    const FT hi = s.key < FT(0) ? FT(0) : s.key;
+    // Keys below w (cells in conflict with p at its current weight) cannot occur in a regular
+    // triangulation; counted as invariant violations, clamped.
+    if (s.key < w) ++tr.invariant_violations;
+    const FT hi = s.key < w ? w : s.key;
     tr.skyline.push_back({lo, hi, h, steps});
     tr.steps.push_back(s);
     lo = hi;

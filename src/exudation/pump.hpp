@@ -75,15 +75,16 @@ struct PumpTrajectory {
   std::vector<ConeLifetime<FT>> lifetimes;    ///< filled when asked (tests, plots)
 };
 
-/// Sweeps the weight of vertex p (whose current weight must be 0) over [0, t_max] in the
-/// mesh, for FT = double or Exact.
+/// Sweeps the weight of vertex p over [w, t_max] in the mesh, w its current weight (0 in the
+/// papers' single pass; a repeated pass continues upward from the weight it has), for
+/// FT = double, Exact or Certified.
 template <class FT>
 PumpTrajectory<FT> pump_vertex(const Mesh& mesh, int p, const FT& t_max, Criterion criterion,
                                bool record_lifetimes = false);
 
 /// A double strictly inside the open interval (lo, hi) of exact end points (the midpoint
 /// when it is strictly inside, else the double next above lo), or nullopt if none exists.
-/// For the first interval [0, t_1) the weight 0 itself (no change) is used.
+/// For the first interval [w, t_1) the current weight itself (no change) is used.
 std::optional<double> weight_inside(const Exact& lo, const Exact& hi);
 
 /// Applies a pump: the cells `absorbed` (in the sweep's order, the first steps of a

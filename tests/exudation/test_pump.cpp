@@ -227,3 +227,27 @@ TEST_CASE("the certified sweep (interval filter + exact fallback) takes the exac
     }
   CHECK(compared == 60);
 }
+
+TEST_CASE("repeated passes (beyond the papers) re-pump upward and stay exactly regular", "[exudation][passes]") {
+  const auto pts = refined_points(sliverkit::testing::test_seed("exude_passes"), 150);
+  const auto del = triangulation::periodic_delaunay(pts);
+  const auto nn2 = triangulation::nearest_neighbour_distance2(del);
+  ExudeOptions o;
+  o.criterion = Criterion::sine;
+  o.order = Order::worst_first;
+  Mesh once(del);
+  const auto r1 = exude(once, nn2, o);
+  o.passes = 5;
+  Mesh more(del);
+  const auto r5 = exude(more, nn2, o);
+  CHECK(r5.passes_run >= 2);
+  REQUIRE(r5.changed_per_pass.size() == static_cast<size_t>(r5.passes_run));
+  CHECK(r5.changed_per_pass[0] == r1.changed);
+  for (size_t v = 0; v < pts.size(); ++v) CHECK(r5.weights[v] >= r1.weights[v]);  // upward only
+  const auto snap = more.snapshot();
+  REQUIRE(triangulation::is_regular_exact(snap).ok);
+  REQUIRE(triangulation::same_cells(snap, triangulation::periodic_regular(pts, r5.weights)));
+  REQUIRE(triangulation::check_weight_property(del, r5.weights, 0.45).ok);
+  CHECK(r5.counters.mismatches() == 0);
+  CHECK(r5.counters.exact_invariant_violations == 0);
+}
