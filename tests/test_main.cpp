@@ -15,6 +15,7 @@ int main(int argc, char* argv[]) {
     const std::string params = std::string("seed=") + (s ? s : "20261213");
     setenv("RC_PARAMS", params.c_str(), 1);
   }
-  std::cout << "[seed] RapidCheck RC_PARAMS=\"" << std::getenv("RC_PARAMS") << "\"\n";
+  // On stderr: CTest's test discovery parses stdout (--list-test-names-only).
+  std::cerr << "[seed] RapidCheck RC_PARAMS=\"" << std::getenv("RC_PARAMS") << "\"\n";
   return Catch::Session().run(argc, argv);
 }

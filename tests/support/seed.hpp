@@ -14,7 +14,7 @@ namespace sliverkit::testing {
 inline std::uint64_t test_seed(const char* test_name, std::uint64_t fallback = 20261213) {
   std::uint64_t seed = fallback;
   if (const char* env = std::getenv("SLIVERKIT_SEED")) seed = std::stoull(env);
-  std::cout << "[seed] " << test_name << ": SLIVERKIT_SEED=" << seed << "\n";
+  std::cerr << "[seed] " << test_name << ": SLIVERKIT_SEED=" << seed << "\n";
   UNSCOPED_INFO("reproduce with SLIVERKIT_SEED=" << seed);
   return seed;
 }
