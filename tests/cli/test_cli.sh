@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
 # CLI contract of `sliverkit tet` and `sliverkit run`: the README's worked example answers
-# exactly; bad input gives one line on stderr naming the problem, exit code 2, no output
-# file; output is deterministic.  Usage: test_cli.sh /path/to/sliverkit
+# exactly; the main job (`run --quick`, a small study) writes its report with the keys,
+# validated runs, figures, and the same content twice (timings aside); bad input gives one
+# line on stderr naming the problem, exit code 2, no output file; output is deterministic.  Usage: test_cli.sh /path/to/sliverkit
 set -u
 sk=$(realpath "$1")
 fail=0
@@ -49,9 +50,47 @@ check "json has existence_interval" grep -q '"existence_interval"' "$tmp/ex.json
 # Determinism: same input, same bytes.
 "$sk" tet "${sliver[@]}" --other 1/2,1/2,1 --json >"$tmp/ex2.json"
 check "deterministic json" cmp -s "$tmp/ex.json" "$tmp/ex2.json"
-(cd "$tmp" && "$sk" run --out r1 >/dev/null && "$sk" run --out r2 >/dev/null)
-check "run writes its report" test -s "$tmp/r1/worked-example.json"
-check "run is deterministic" cmp -s "$tmp/r1/worked-example.json" "$tmp/r2/worked-example.json"
+(cd "$tmp" && "$sk" run --worked-example --out r1 >/dev/null && "$sk" run --worked-example --out r2 >/dev/null)
+check "run --worked-example writes its report" test -s "$tmp/r1/worked-example.json"
+check "run --worked-example is deterministic" cmp -s "$tmp/r1/worked-example.json" "$tmp/r2/worked-example.json"
+
+# The main job (`sliverkit run`), small (--quick): the same study twice, in two directories.
+mkdir -p "$tmp/a" "$tmp/b"
+(cd "$tmp/a" && "$sk" run --quick --quiet >"$tmp/run.txt" 2>"$tmp/run.err")
+check "run --quick exits 0" test $? -eq 0
+(cd "$tmp/b" && "$sk" run --quick --quiet >/dev/null 2>&1)
+check "run writes out/report.json" test -s "$tmp/a/out/report.json"
+check "run writes out/report.md" test -s "$tmp/a/out/report.md"
+check "run writes the point file" test -s "$tmp/a/out/points.pts"
+for key in command git_revision seeds input before runs tetrahedra min_sigma min_dihedral_deg \
+           min_sine_dihedral_deg slivers_zeta_below_5 slivers_sigma decisions mismatches decision_counters \
+           validation seconds_exudation seconds_total; do
+  check "report.json has \"$key\"" grep -q "\"$key\":" "$tmp/a/out/report.json"
+done
+check "report.json: four runs" test "$(grep -c '"name": "\(sigma\|zeta\)-\(random\|worst-first\)"' "$tmp/a/out/report.json")" -eq 4
+check "report.json: every run validated exactly" test "$(grep -c '"passed": true' "$tmp/a/out/report.json")" -eq 4
+check "report.json: decisions counted" grep -Eq '"decisions": [1-9][0-9]*' "$tmp/a/out/report.json"
+check "table: exact validation passed" grep -Eq '^  exact validation +- +passed +passed +passed +passed$' "$tmp/run.txt"
+check "table: min sigma row" grep -q '^  min sigma = V/L^3 ' "$tmp/run.txt"
+check "table: mismatches row" grep -q '^  mismatches (exact used) ' "$tmp/run.txt"
+check "report.md has the table" grep -q '^| min dihedral, true (deg) |' "$tmp/a/out/report.md"
+check "report.md names the command" grep -q 'Command: `sliverkit run --n 100 ' "$tmp/a/out/report.md"
+check "report.md names the revision" grep -q '^Revision: `' "$tmp/a/out/report.md"
+check "deterministic report.json (timings aside)" \
+  cmp -s <(grep -v '"seconds' "$tmp/a/out/report.json") <(grep -v '"seconds' "$tmp/b/out/report.json")
+check "deterministic report.md (timings aside)" \
+  cmp -s <(grep -v 'seconds\|Total time' "$tmp/a/out/report.md") <(grep -v 'seconds\|Total time' "$tmp/b/out/report.md")
+check "deterministic point file" cmp -s "$tmp/a/out/points.pts" "$tmp/b/out/points.pts"
+check "deterministic weights (bit for bit)" cmp -s "$tmp/a/out/runs/zeta-worst-first.weights" "$tmp/b/out/runs/zeta-worst-first.weights"
+if command -v gnuplot >/dev/null 2>&1; then
+  for f in sigma-distribution dihedral-distribution fig3-before fig3-after; do
+    check "run writes $f.png" test "$(head -c 4 "$tmp/a/out/$f.png" | od -An -c | tr -d ' ')" = '211PNG'
+  done
+fi
+check "run leaves no temporary" test -z "$(find "$tmp/a/out" -name '*.tmp')"
+expect_error "run: rho0 too small" "rho0 must be at least" run --quick --rho0 0.5 --out "$tmp/bad"
+expect_error "run: omega0 = 1/2" "omega0 must lie in \(0, 1/2\)" run --quick --omega0 0.5 --out "$tmp/bad"
+check "run: no report after an error" test ! -e "$tmp/bad"
 
 # Bad input: one line, exit 2, no output file.
 expect_error "three points" "exactly 4 weighted points" tet 0,0,0 1,0,0 0,1,0
