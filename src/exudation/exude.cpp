@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <queue>
 #include <random>
 #include <sstream>
 #include <stdexcept>
@@ -18,10 +19,17 @@ Order parse_order(const std::string& s) {
   if (s == "input") return Order::input;
   if (s == "random") return Order::random;
   if (s == "worst-first") return Order::worst_first;
-  throw std::invalid_argument("unknown order '" + s + "' (input, random, worst-first)");
+  if (s == "worst-cell") return Order::worst_cell;
+  throw std::invalid_argument("unknown order '" + s + "' (input, random, worst-first, worst-cell)");
 }
 const char* to_string(Order o) {
-  return o == Order::input ? "input" : o == Order::random ? "random" : "worst-first";
+  switch (o) {
+    case Order::input: return "input";
+    case Order::random: return "random";
+    case Order::worst_first: return "worst-first";
+    case Order::worst_cell: return "worst-cell";
+  }
+  return "?";
 }
 Check parse_check(const std::string& s) {
   if (s == "exact") return Check::exact;
@@ -79,22 +87,19 @@ ExudeResult exude(Mesh& mesh, const std::vector<Exact>& nn2, const ExudeOptions&
     if (mesh.weight(static_cast<int>(v)) != 0) throw std::invalid_argument("exude: all weights must start at 0");
   ExudeResult r;
   const auto t0 = std::chrono::steady_clock::now();
-  if (o.passes < 1) throw std::invalid_argument("passes must be at least 1");
-  for (int pass = 1; pass <= o.passes; ++pass) {
-  // Later passes: worst first by the current mesh (random/input orders keep their order).
-  const std::vector<int> order = schedule(mesh, o.order, o.seed, o.criterion);
-  size_t changed_before = r.changed;
   const Exact w0 = Exact(o.omega0) * Exact(o.omega0);
   const auto log = [&](int p, const char* kind, const std::string& detail) {
     if (r.log.size() < 100) r.log.push_back({p, kind, describe(mesh, p) + ": " + detail});
   };
-  size_t done = 0;
-  for (int p : order) {
+  // One pump of vertex p from its current weight; returns the new star's cells if the
+  // weight changed, nothing otherwise.
+  const auto pump_one = [&](int p) -> std::vector<int> {
     const Exact t_max_exact = w0 * nn2[p];
     const double t_max_double = io::nearest_double(t_max_exact);
     int steps = 0;
     const double current = mesh.weight(p);
     double weight = current;
+    std::vector<int> new_cells;
     if (o.check == Check::none) {
       const auto d = pump_vertex<double>(mesh, p, t_max_double, o.criterion);
       r.flat_cone_cells_double += d.flat_cone_cells;
@@ -105,7 +110,7 @@ ExudeResult exude(Mesh& mesh, const std::vector<Exact>& nn2, const ExudeOptions&
         if (w && Exact(*w) <= t_max_exact) weight = *w;
         else steps = 0, ++r.no_double_inside;
       }
-      apply_pump(mesh, p, absorbed_cells(d, steps), weight);
+      if (steps > 0 || weight != current) new_cells = apply_pump(mesh, p, absorbed_cells(d, steps), weight);
     } else {
       // The exact sweep: certified numbers (interval filter, exact rationals on demand).
       const auto e = pump_vertex<Certified>(mesh, p, Certified(t_max_exact), o.criterion);
@@ -171,11 +176,59 @@ ExudeResult exude(Mesh& mesh, const std::vector<Exact>& nn2, const ExudeOptions&
         }
       }
       if (Exact(weight) > t_max_exact) throw std::logic_error("exude: exact weight above the limit");
-      apply_pump(mesh, p, absorbed_cells(e, steps), weight);
+      if (steps > 0 || weight != current) new_cells = apply_pump(mesh, p, absorbed_cells(e, steps), weight);
     }
     r.exact_evaluations = Certified::exact_evaluations();
     ++r.pumped;
-    if (weight != current) ++r.changed;
+    if (weight == current) return {};
+    ++r.changed;
+    return new_cells;
+  };
+  if (o.passes < 1) throw std::invalid_argument("passes must be at least 1");
+  if (o.order == Order::worst_cell) {
+    // BEYOND THE PAPERS (CGAL's exuder's strategy): the worst cell first, dynamically; try
+    // its vertices in turn, keep the first pump that raises the vertex's star minimum, queue
+    // the new cells; a cell none of whose vertices improves is dropped.
+    struct Entry {
+      double score;
+      int cell;
+      std::array<int, 4> v;
+      bool operator>(const Entry& e) const { return score != e.score ? score > e.score : cell > e.cell; }
+    };
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> q;
+    const auto push = [&](int c) { q.push({cell_score(mesh, c, o.criterion), c, mesh.cell(c).vertex}); };
+    for (size_t c = 0; c < mesh.cell_slots(); ++c)
+      if (mesh.alive(static_cast<int>(c))) push(static_cast<int>(c));
+    const size_t cap = 20 * mesh.data().points.size() + 100;
+    size_t pops = 0;
+    while (!q.empty() && r.pumped < cap) {
+      const Entry e = q.top();
+      q.pop();
+      if (!mesh.alive(e.cell) || mesh.cell(e.cell).vertex != e.v) continue;  // gone
+      std::array<int, 4> vs = e.v;
+      std::sort(vs.begin(), vs.end());
+      for (int v : vs) {
+        const auto created = pump_one(v);
+        if (!created.empty()) {
+          for (int c : created) push(c);
+          break;
+        }
+      }
+      if (o.progress && ++pops % 5000 == 0) o.progress(r.pumped, cap);
+    }
+    r.passes_run = 1;
+    r.changed_per_pass.push_back(r.changed);
+    r.weights = mesh.data().weights;
+    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return r;
+  }
+  for (int pass = 1; pass <= o.passes; ++pass) {
+  // Later passes: worst first by the current mesh (random/input orders keep their order).
+  const std::vector<int> order = schedule(mesh, o.order, o.seed, o.criterion);
+  size_t changed_before = r.changed;
+  size_t done = 0;
+  for (int p : order) {
+    pump_one(p);
     ++done;
     if (o.progress && (done % 1000 == 0 || done == order.size() * o.passes)) o.progress(done, order.size() * o.passes);
   }

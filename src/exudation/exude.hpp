@@ -17,6 +17,9 @@ enum class Order {
   input,        ///< vertex index order
   random,       ///< seeded permutation
   worst_first,  ///< by the score of the worst incident cell at the start, worst first
+  /// BEYOND THE PAPERS: CGAL's exuder's strategy, the worst cell first, dynamically, its
+  /// vertices re-pumped upward until no cell improves (vertices may be pumped many times).
+  worst_cell,
 };
 Order parse_order(const std::string& s);
 const char* to_string(Order o);

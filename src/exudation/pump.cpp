@@ -406,7 +406,7 @@ std::optional<double> weight_inside(const Exact& lo, const Exact& hi) {
   return std::nullopt;
 }
 
-void apply_pump(Mesh& mesh, int p, const std::vector<int>& absorbed, double weight) {
+std::vector<int> apply_pump(Mesh& mesh, int p, const std::vector<int>& absorbed, double weight) {
   Sweep<double> sweep(mesh, p, Criterion::sigma);
   sweep.set_combinatorial();
   sweep.init();
@@ -473,8 +473,16 @@ void apply_pump(Mesh& mesh, int p, const std::vector<int>& absorbed, double weig
     o.opposite_offset[links[n].k] = links[n].p_offset;
   }
   mesh.set_weight(p, weight);
+  return ids;
 }
 
+
+double cell_score(const Mesh& mesh, int cell, Criterion criterion) {
+  std::array<Vec3<double>, 4> v;
+  for (int i = 0; i < 4; ++i) v[i] = position<double>(mesh.data(), mesh.ref(cell, i, {0, 0, 0}));
+  bool flat = false;
+  return score_of(v, criterion, &flat);
+}
 
 double sigma_of(const std::array<geometry::Vec3<Exact>, 4>& t) {
   auto q = quality::tetra_quality(t);

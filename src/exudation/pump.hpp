@@ -90,7 +90,8 @@ std::optional<double> weight_inside(const Exact& lo, const Exact& hi);
 /// Applies a pump: the cells `absorbed` (in the sweep's order, the first steps of a
 /// trajectory) join C, p's star becomes the cone over the boundary of C, and p's weight
 /// becomes `weight`.  Purely combinatorial: the decisions were taken by the sweep.
-void apply_pump(Mesh& mesh, int p, const std::vector<int>& absorbed, double weight);
+/// Returns the indices of the new star's cells.
+std::vector<int> apply_pump(Mesh& mesh, int p, const std::vector<int>& absorbed, double weight);
 
 /// The first `steps` absorbed cells of a trajectory.
 template <class FT>
@@ -99,6 +100,9 @@ std::vector<int> absorbed_cells(const PumpTrajectory<FT>& tr, int steps) {
   for (int i = 0; i < steps && i < static_cast<int>(tr.steps.size()); ++i) out.push_back(tr.steps[i].cell);
   return out;
 }
+
+/// The criterion's score of a live cell of the mesh, in double (for schedules).
+double cell_score(const Mesh& mesh, int cell, Criterion criterion);
 
 /// The score of a cell in double and exactly (for reports): sigma, true min dihedral in
 /// degrees, folded min dihedral in degrees.

@@ -64,6 +64,57 @@ void check_input(const std::vector<Vec3<double>>& points) {
 
 Offset offset_of(const typename P3DT3::Offset& o) { return {o.x(), o.y(), o.z()}; }
 
+/// Sorts the cells by their vertex copies, so a snapshot does not depend on CGAL's internal
+/// (address-dependent) cell order: same points, same snapshot, byte for byte.
+void canonical_order(PeriodicMesh& mesh) {
+  const size_t n = mesh.cells.size();
+  // Within a cell: an even permutation (orientation kept) putting the smallest vertex copy
+  // first and the smallest of the other three second.
+  for (auto& cell : mesh.cells) {
+    const auto ref = [&](int i) {
+      return std::array<int, 4>{cell.vertex[i], cell.offset[i][0], cell.offset[i][1], cell.offset[i][2]};
+    };
+    int m = 0;
+    for (int i = 1; i < 4; ++i)
+      if (ref(i) < ref(m)) m = i;
+    static constexpr int kFront[4][4] = {{0, 1, 2, 3}, {1, 0, 3, 2}, {2, 3, 0, 1}, {3, 2, 1, 0}};
+    std::array<int, 4> perm{kFront[m][0], kFront[m][1], kFront[m][2], kFront[m][3]};
+    int k = 1;
+    for (int i = 2; i < 4; ++i)
+      if (ref(perm[i]) < ref(perm[k])) k = i;
+    if (k == 2) perm = {perm[0], perm[2], perm[3], perm[1]};
+    if (k == 3) perm = {perm[0], perm[3], perm[1], perm[2]};
+    const PeriodicCell old = cell;
+    for (int i = 0; i < 4; ++i) {
+      cell.vertex[i] = old.vertex[perm[i]];
+      cell.offset[i] = old.offset[perm[i]];
+      cell.neighbor[i] = old.neighbor[perm[i]];
+      cell.opposite_vertex[i] = old.opposite_vertex[perm[i]];
+      cell.opposite_offset[i] = old.opposite_offset[perm[i]];
+    }
+  }
+  std::vector<std::array<int, 16>> key(n);
+  for (size_t c = 0; c < n; ++c) {
+    const auto& cell = mesh.cells[c];
+    std::array<std::array<int, 4>, 4> r;
+    for (int i = 0; i < 4; ++i) r[i] = {cell.vertex[i], cell.offset[i][0], cell.offset[i][1], cell.offset[i][2]};
+    std::sort(r.begin(), r.end());
+    for (int i = 0; i < 4; ++i)
+      for (int d = 0; d < 4; ++d) key[c][4 * i + d] = r[i][d];
+  }
+  std::vector<int> order(n);
+  for (size_t c = 0; c < n; ++c) order[c] = static_cast<int>(c);
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return key[a] < key[b]; });
+  std::vector<int> rank(n);
+  for (size_t i = 0; i < n; ++i) rank[order[i]] = static_cast<int>(i);
+  std::vector<PeriodicCell> cells(n);
+  for (size_t i = 0; i < n; ++i) {
+    cells[i] = mesh.cells[order[i]];
+    for (int& nb : cells[i].neighbor) nb = rank[nb];
+  }
+  mesh.cells = std::move(cells);
+}
+
 /// Snapshot of a 1-sheeted periodic triangulation; `index_of` maps a vertex to its input index.
 template <class T, class IndexOf>
 PeriodicMesh snapshot(const T& t, IndexOf index_of, const std::vector<Vec3<double>>& points,
@@ -97,6 +148,7 @@ PeriodicMesh snapshot(const T& t, IndexOf index_of, const std::vector<Vec3<doubl
                                ntet[m].second.z() + shift[2]};
     }
   }
+  canonical_order(mesh);
   return mesh;
 }
 

@@ -251,3 +251,34 @@ TEST_CASE("repeated passes (beyond the papers) re-pump upward and stay exactly r
   CHECK(r5.counters.mismatches() == 0);
   CHECK(r5.counters.exact_invariant_violations == 0);
 }
+
+TEST_CASE("worst-cell order (beyond the papers, CGAL's strategy) stays exactly regular", "[exudation][passes]") {
+  const auto pts = refined_points(sliverkit::testing::test_seed("exude_worst_cell"), 120);
+  const auto del = triangulation::periodic_delaunay(pts);
+  const auto nn2 = triangulation::nearest_neighbour_distance2(del);
+  ExudeOptions o;
+  o.criterion = Criterion::sine;
+  o.order = Order::worst_cell;
+  Mesh m(del);
+  const auto r = exude(m, nn2, o);
+  CHECK(r.changed > 0);
+  const auto snap = m.snapshot();
+  REQUIRE(triangulation::is_regular_exact(snap).ok);
+  REQUIRE(triangulation::same_cells(snap, triangulation::periodic_regular(pts, r.weights)));
+  REQUIRE(triangulation::check_weight_property(del, r.weights, 0.45).ok);
+  CHECK(r.counters.exact_invariant_violations == 0);
+}
+
+TEST_CASE("snapshots do not depend on CGAL's internal cell order", "[triangulation][determinism]") {
+  const auto pts = refined_points(sliverkit::testing::test_seed("snapshot_order"), 120);
+  const auto a = triangulation::periodic_delaunay(pts);
+  // an unrelated triangulation in between changes CGAL's allocation and random state
+  (void)triangulation::periodic_delaunay(refined_points(7, 80));
+  const auto b = triangulation::periodic_delaunay(pts);
+  REQUIRE(a.cells.size() == b.cells.size());
+  for (size_t c = 0; c < a.cells.size(); ++c) {
+    REQUIRE(a.cells[c].vertex == b.cells[c].vertex);
+    REQUIRE(a.cells[c].offset == b.cells[c].offset);
+    REQUIRE(a.cells[c].neighbor == b.cells[c].neighbor);
+  }
+}
