@@ -31,12 +31,13 @@ find_library(MPFR_LIBRARY mpfr REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 
-execute_process(COMMAND git -C ${CMAKE_SOURCE_DIR} rev-parse --short HEAD
-                OUTPUT_VARIABLE SLIVERKIT_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE
-                ERROR_QUIET)
-if(NOT SLIVERKIT_GIT_REVISION)
-  set(SLIVERKIT_GIT_REVISION unknown)
-endif()
+# The git revision, regenerated at every build into generated/sliverkit_revision.h (included
+# only by the few files that print it).
+set(SLIVERKIT_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)
+add_custom_target(sliverkit_revision
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${SLIVERKIT_GENERATED_DIR}/sliverkit_revision.h
+          -P ${CMAKE_SOURCE_DIR}/cmake/git_revision.cmake
+  BYPRODUCTS ${SLIVERKIT_GENERATED_DIR}/sliverkit_revision.h)
 
 # ---- the library: one static library, sources by directory (src/<area>/*.cpp) ----
 file(GLOB SLIVERKIT_LIB_SOURCES CONFIGURE_DEPENDS
@@ -52,8 +53,8 @@ target_include_directories(sliverkit_core PUBLIC ${CMAKE_SOURCE_DIR}/src
                            ${GMP_INCLUDE_DIR} ${MPFR_INCLUDE_DIR})
 target_link_libraries(sliverkit_core PUBLIC ${MPFR_LIBRARY} ${GMPXX_LIBRARY} ${GMP_LIBRARY}
                       nlohmann_json::nlohmann_json Boost::boost)
-target_compile_definitions(sliverkit_core PUBLIC
-                           SLIVERKIT_GIT_REVISION="${SLIVERKIT_GIT_REVISION}")
+target_include_directories(sliverkit_core PUBLIC ${SLIVERKIT_GENERATED_DIR})
+add_dependencies(sliverkit_core sliverkit_revision)
 
 # ---- CGAL-backed parts (kept in few translation units: heavy headers) ----
 file(GLOB SLIVERKIT_CGAL_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/triangulation/*.cpp)

@@ -4,6 +4,7 @@
 // claim is decided exactly on each (hypothesis check + evaluate, timed).  Claims 12 and 14
 // are also timed without their extreme slivers (2^-k lifts with k ~ 3000-20000 bits).
 // Usage: bench_claims [seed] [rho0] [omega0]   -> CSV on stdout (with seed and git revision)
+#include "sliverkit_revision.h"
 #include "claims/claim_check.hpp"
 
 #include <ctime>

@@ -2,6 +2,7 @@
 // Benchmark (issue 3): every Claim constant for 400 (rho0, omega0) pairs at 50 significant
 // digits, on one core.  Goal: under 1 s.  Prints one JSON object with the timings and the
 // git revision.  Usage: bench_constants [digits] [repetitions]
+#include "sliverkit_revision.h"
 #include "constants/claim_constants.hpp"
 
 #include <algorithm>

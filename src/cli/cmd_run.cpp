@@ -20,6 +20,7 @@
 //
 // `run --worked-example` keeps the kit's earlier main job: the geometry calculator on a
 // built-in weighted sliver.
+#include "sliverkit_revision.h"
 #include "cli/command.hpp"
 #include "cli/exude_pipeline.hpp"
 #include "cli/tet_report.hpp"

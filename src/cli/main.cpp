@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 // The `sliverkit` command: dispatches to the registered subcommands (command.hpp).
+#include "sliverkit_revision.h"
 #include "cli/command.hpp"
 
 #include <algorithm>
