@@ -2,6 +2,7 @@
 // The claim registry and the helpers the claim families share.  A new family (issue 7:
 // Claims 6-11) adds one append_*_claims function and one line in build_registry().
 #include "claims/claim_check.hpp"
+#include "claims/triangulation_claims.hpp"
 
 #include "constants/claim_constants.hpp"
 #include "constants/interval.hpp"
@@ -26,7 +27,7 @@ Exact to_q(mpfr_srcptr x) {
 std::vector<ClaimCheck> build_registry() {
   std::vector<ClaimCheck> r;
   append_single_simplex_claims(r);
-  // issue 7: append_length_degree_claims(r);   (Claims 6-11)
+  append_triangulation_claims(r);  // issue 7: Claims 6-11, 15 (Sliver Theorem) on real triangulations
   std::stable_sort(r.begin(), r.end(),
                    [](const ClaimCheck& a, const ClaimCheck& b) { return a.number < b.number; });
   return r;

@@ -1,0 +1,727 @@
+// SPDX-License-Identifier: MIT
+// Claims 6-11 and the Sliver Theorem on real periodic triangulations (issue 7); see the
+// header.  Every measured maximum is an exact rational; only Claim 9's angles and the
+// distributions are doubles.
+#include "claims/triangulation_claims.hpp"
+
+#include "constants/claim_constants.hpp"
+#include "exudation/exude.hpp"
+#include "exudation/mesh.hpp"
+#include "geometry/orthosphere.hpp"
+#include "pointsets/generators.hpp"
+#include "triangulation/periodic_triangulation.hpp"
+#include "triangulation/refine.hpp"
+#include "triangulation/validate.hpp"
+
+#include <mpfr.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <stdexcept>
+
+// Weak references to the CGAL-backed builders of sliverkit_cgal (see the header): resolved in
+// every executable that links them, null elsewhere.  validate.cpp is CGAL-backed as well.
+namespace sliverkit::triangulation {
+PeriodicMesh periodic_delaunay(const std::vector<Vec3<double>>& points) __attribute__((weak));
+PeriodicMesh periodic_regular(const std::vector<Vec3<double>>& points, const std::vector<double>& weights,
+                              std::vector<int>* hidden) __attribute__((weak));
+RefinementResult refine_to_ratio(const std::vector<geometry::Vec3<double>>& initial,
+                                 const RefinementOptions& options) __attribute__((weak));
+std::vector<Exact> nearest_neighbour_distance2(const PeriodicMesh& delaunay) __attribute__((weak));
+}  // namespace sliverkit::triangulation
+
+namespace sliverkit::claims {
+namespace {
+
+using geometry::Vec3;
+using triangulation::Offset;
+using EPoint = Vec3<Exact>;
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+Offset osub(const Offset& a, const Offset& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+
+EPoint at(const PeriodicMesh& m, int v, const Offset& o) { return m.exact_point(v, o); }
+
+WPoint wat(const PeriodicMesh& m, int v, const Offset& o) {
+  return {m.exact_point(v, o), Exact(m.weights.empty() ? 0.0 : m.weights[v])};
+}
+
+double safe_omega0_double(const Exact& omega0) {
+  double w = omega0.get_d();
+  if (Exact(w) > omega0) w = std::nextafter(w, 0.0);
+  return w;
+}
+
+/// Lower end of an enclosure as a double, rounded down.
+double lo_double(const constants::Interval& x) { return mpfr_get_d(x.lo(), MPFR_RNDD); }
+
+}  // namespace
+
+bool triangulation_backend_available() {
+  return &triangulation::periodic_delaunay != nullptr && &triangulation::periodic_regular != nullptr &&
+         &triangulation::refine_to_ratio != nullptr && &triangulation::nearest_neighbour_distance2 != nullptr;
+}
+
+std::vector<double> random_admissible_weights(const std::vector<Exact>& nn2, const Exact& omega0,
+                                              std::uint64_t seed) {
+  Rng rng(seed);
+  const Exact w2 = omega0 * omega0;
+  std::vector<double> w(nn2.size());
+  for (size_t i = 0; i < nn2.size(); ++i) {
+    const Exact cap = w2 * nn2[i];
+    double x = rng.uniform(0.0, 0.999) * cap.get_d();
+    while (Exact(x) > cap) x = std::nextafter(x, 0.0);
+    w[i] = x;
+  }
+  return w;
+}
+
+TriangulationStudy build_triangulation_study(const TriangulationStudyOptions& o) {
+  if (!triangulation_backend_available())
+    throw std::runtime_error("triangulation study: the CGAL-backed builders (sliverkit_cgal) are not linked");
+  const auto t0 = std::chrono::steady_clock::now();
+  TriangulationStudy s;
+  s.options = o;
+  pointsets::GeneratorOptions g;
+  g.n = o.n;
+  g.seed = o.seed;
+  triangulation::RefinementOptions ro;
+  ro.rho0 = o.rho0.get_d();
+  if (Exact(ro.rho0) > o.rho0) ro.rho0 = std::nextafter(ro.rho0, 0.0);
+  ro.max_points = o.max_points ? o.max_points : 20 * o.n + 200;
+  const auto ref = triangulation::refine_to_ratio(pointsets::generate_points(g), ro);
+  s.ratio_reached = ref.reached;
+  s.max_radius_edge = ref.max_ratio;
+  if (!ref.reached) {
+    s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return s;
+  }
+  s.delaunay = triangulation::periodic_delaunay(ref.points);
+  s.nn2 = triangulation::nearest_neighbour_distance2(s.delaunay);
+  s.weighted.push_back({"delaunay", s.delaunay});
+
+  const auto check_weights = [&](const std::vector<double>& w, const std::string& what) {
+    const Exact w2 = o.omega0 * o.omega0;
+    for (size_t i = 0; i < w.size(); ++i)
+      if (w[i] < 0 || Exact(w[i]) > w2 * s.nn2[i])
+        throw std::runtime_error("triangulation study: " + what + " weights violate Weight Property [omega0]");
+  };
+  const auto regular = [&](const std::vector<double>& w, const std::string& label) {
+    check_weights(w, label);
+    std::vector<int> hidden;
+    PeriodicMesh m = triangulation::periodic_regular(ref.points, w, &hidden);
+    if (!hidden.empty()) throw std::runtime_error("triangulation study: hidden points in " + label);
+    s.weighted.push_back({label, std::move(m)});
+  };
+  {
+    exudation::Mesh mesh(s.delaunay);
+    exudation::ExudeOptions eo;
+    eo.omega0 = safe_omega0_double(o.omega0);
+    eo.seed = o.seed;
+    const auto res = exudation::exude(mesh, s.nn2, eo);
+    regular(res.weights, "exuded");
+  }
+  for (int k = 0; k < o.random_assignments; ++k)
+    regular(random_admissible_weights(s.nn2, o.omega0, o.seed * 1000003ull + static_cast<std::uint64_t>(k)),
+            "random-" + std::to_string(k + 1));
+  if (o.trajectories) {
+    const exudation::Mesh mesh(s.delaunay);
+    const Exact w2 = o.omega0 * o.omega0;
+    s.trajectories.reserve(s.delaunay.points.size());
+    for (size_t p = 0; p < s.delaunay.points.size(); ++p)
+      s.trajectories.push_back(exudation::pump_vertex<Exact>(mesh, static_cast<int>(p), Exact(w2 * s.nn2[p]),
+                                                             exudation::Criterion::sigma, true));
+  }
+  s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return s;
+}
+
+// ---- Claim 6 -----------------------------------------------------------------------------
+
+namespace {
+/// Delaunay neighbours of every vertex (edges of the cells), in the vertex's frame.
+EdgeGraph graph_of(const PeriodicMesh& m) {
+  EdgeGraph g(m.points.size());
+  add_triangulation_edges(g, m);
+  return g;
+}
+Exact nz2(const EPoint& z, const PeriodicMesh& m, int v, const Offset& ov, const EdgeGraph& g) {
+  Exact best = -1;
+  for (const auto& e : g[v]) {
+    const Exact d2 = geometry::squared_distance(z, at(m, e.q, triangulation::Offset{e.o[0] + ov[0], e.o[1] + ov[1], e.o[2] + ov[2]}));
+    if (best < 0 || d2 < best) best = d2;
+  }
+  return best;
+}
+}  // namespace
+
+Claim6Result measure_claim6(const PeriodicMesh& del, const std::vector<Exact>& nn2) {
+  Claim6Result r;
+  const EdgeGraph g = graph_of(del);
+  for (const auto& c : del.cells) {
+    const auto t = del.exact_tetrahedron(c);
+    auto cs = geometry::circumsphere(t[0], t[1], t[2], t[3]);
+    if (!cs) continue;
+    for (int i = 0; i < 4; ++i) {
+      const int v = c.vertex[i];
+      for (int k = 0; k < 2; ++k) {
+        const EPoint z = k == 0 ? cs->point : Exact(1, 2) * (cs->point + t[i]);
+        const Exact ratio2 = nz2(z, del, v, c.offset[i], g) / nn2[v];
+        ++r.spheres;
+        if (ratio2 > r.max_ratio2) r.max_ratio2 = ratio2;
+        if (k == 0) {
+          ++r.circumspheres;
+          if (ratio2 > r.max_ratio2_circumcentres) r.max_ratio2_circumcentres = ratio2;
+        }
+      }
+    }
+  }
+  return r;
+}
+
+// ---- Claims 7, 8 -------------------------------------------------------------------------
+
+RatioMax measure_claim7(const PeriodicMesh& m) {
+  RatioMax r;
+  for (size_t ci = 0; ci < m.cells.size(); ++ci) {
+    const auto& c = m.cells[ci];
+    std::array<WPoint, 4> w;
+    for (int i = 0; i < 4; ++i) w[i] = wat(m, c.vertex[i], c.offset[i]);
+    auto os = geometry::orthosphere(w[0], w[1], w[2], w[3]);
+    if (!os) throw std::runtime_error("measure_claim7: flat cell");
+    Exact l2 = -1;
+    for (int i = 0; i < 4; ++i)
+      for (int j = i + 1; j < 4; ++j) {
+        const Exact d2 = geometry::squared_distance(w[i].point, w[j].point);
+        if (l2 < 0 || d2 < l2) l2 = d2;
+      }
+    const Exact ratio2 = os->weight / l2;
+    ++r.items;
+    if (r.worst < 0 || ratio2 > r.max_ratio2) {
+      r.max_ratio2 = ratio2;
+      r.worst = static_cast<int>(ci);
+    }
+  }
+  return r;
+}
+
+RatioMax measure_claim8(const PeriodicMesh& m) {
+  RatioMax r;
+  for (size_t ci = 0; ci < m.cells.size(); ++ci) {
+    const auto t = m.exact_tetrahedron(m.cells[ci]);
+    Exact e2[4][4];
+    for (int i = 0; i < 4; ++i)
+      for (int j = i + 1; j < 4; ++j) e2[i][j] = e2[j][i] = geometry::squared_distance(t[i], t[j]);
+    for (int f = 0; f < 4; ++f) {
+      int a[3], k = 0;
+      for (int i = 0; i < 4; ++i)
+        if (i != f) a[k++] = i;
+      const Exact* es[3] = {&e2[a[0]][a[1]], &e2[a[0]][a[2]], &e2[a[1]][a[2]]};
+      Exact lo = *es[0], hi = *es[0];
+      for (const Exact* e : es) {
+        if (*e < lo) lo = *e;
+        if (*e > hi) hi = *e;
+      }
+      const Exact ratio2 = hi / lo;
+      ++r.items;
+      if (r.worst < 0 || ratio2 > r.max_ratio2) {
+        r.max_ratio2 = ratio2;
+        r.worst = static_cast<int>(ci);
+      }
+    }
+  }
+  return r;
+}
+
+// ---- Claim 9 -----------------------------------------------------------------------------
+
+Claim9Result measure_claim9(const std::vector<WeightedTriangulation>& ts, const Exact& omega0) {
+  Claim9Result r;
+  r.c9 = (1 - omega0.get_d()) / 2;
+  const double limits[3] = {1, 5, 10};
+  std::vector<EdgeGraph> gs;
+  for (const auto& t : ts) gs.push_back(graph_of(t.mesh));
+  if (ts.empty()) return r;
+  const auto& pts = ts[0].mesh.points;
+  const auto vec = [&](int p, const GraphEdge& e) {
+    const auto& a = pts[p];
+    const auto& b = pts[e.q];
+    return Vec3<double>{b.x + e.o[0] - a.x, b.y + e.o[1] - a.y, b.z + e.o[2] - a.z};
+  };
+  for (size_t i = 0; i < gs.size(); ++i)
+    for (size_t j = 0; j < gs.size(); ++j) {
+      if (i == j) continue;
+      for (size_t p = 0; p < pts.size(); ++p)
+        for (const auto& eq : gs[i][p])
+          for (const auto& eu : gs[j][p]) {
+            if (eq.q == eu.q && eq.o == eu.o) continue;
+            const auto a = vec(static_cast<int>(p), eq), b = vec(static_cast<int>(p), eu);
+            const double la = std::sqrt(geometry::squared_norm(a)), lb = std::sqrt(geometry::squared_norm(b));
+            const double c = std::max(-1.0, std::min(1.0, geometry::dot(a, b) / (la * lb)));
+            const double deg = std::acos(c) * 180.0 / 3.14159265358979323846;
+            const double ratio = lb / la;
+            ++r.pairs;
+            for (int k = 0; k < 3; ++k)
+              if (deg < limits[k]) {
+                ++r.pairs_below[k];
+                r.min_ratio_below[k] = std::min(r.min_ratio_below[k], ratio);
+              }
+            if (ratio < r.c9) r.smallest_failing_angle = std::min(r.smallest_failing_angle, deg);
+          }
+    }
+  return r;
+}
+
+// ---- Claims 10, 11 -----------------------------------------------------------------------
+
+namespace {
+void add_edge(EdgeGraph& g, int a, const Offset& oa, int b, const Offset& ob) {
+  g[a].push_back({b, osub(ob, oa)});
+  g[b].push_back({a, osub(oa, ob)});
+}
+void normalise(EdgeGraph& g) {
+  for (auto& adj : g) {
+    std::sort(adj.begin(), adj.end());
+    adj.erase(std::unique(adj.begin(), adj.end(),
+                          [](const GraphEdge& x, const GraphEdge& y) { return x.q == y.q && x.o == y.o; }),
+              adj.end());
+  }
+}
+}  // namespace
+
+void add_triangulation_edges(EdgeGraph& g, const PeriodicMesh& m) {
+  if (g.size() < m.points.size()) g.resize(m.points.size());
+  for (const auto& c : m.cells)
+    for (int i = 0; i < 4; ++i)
+      for (int j = i + 1; j < 4; ++j) add_edge(g, c.vertex[i], c.offset[i], c.vertex[j], c.offset[j]);
+  normalise(g);
+}
+
+void add_trajectory_edges(EdgeGraph& g, const std::vector<exudation::PumpTrajectory<Exact>>& trs) {
+  for (const auto& tr : trs)
+    for (const auto& l : tr.lifetimes)
+      for (int i = 0; i < 4; ++i)
+        for (int j = i + 1; j < 4; ++j) add_edge(g, l.cone[i].v, l.cone[i].o, l.cone[j].v, l.cone[j].o);
+  normalise(g);
+}
+
+GraphStats measure_graph(const EdgeGraph& g, const PeriodicMesh& m) {
+  GraphStats s;
+  long total = 0;
+  for (size_t p = 0; p < g.size(); ++p) {
+    const Offset zero{0, 0, 0};
+    const EPoint a = at(m, static_cast<int>(p), zero);
+    Exact lo = -1, hi = -1;
+    for (const auto& e : g[p]) {
+      const Exact d2 = geometry::squared_distance(a, at(m, e.q, e.o));
+      if (lo < 0 || d2 < lo) lo = d2;
+      if (hi < 0 || d2 > hi) hi = d2;
+    }
+    const long deg = static_cast<long>(g[p].size());
+    total += deg;
+    s.degree.push_back(deg);
+    if (deg > s.max_degree) {
+      s.max_degree = deg;
+      s.worst_degree = static_cast<int>(p);
+    }
+    if (deg == 0) {
+      s.nu.push_back(0);
+      continue;
+    }
+    const Exact nu2 = hi / lo;
+    s.nu.push_back(std::sqrt(nu2.get_d()));
+    if (s.worst_nu < 0 || nu2 > s.max_nu2) {
+      s.max_nu2 = nu2;
+      s.worst_nu = static_cast<int>(p);
+    }
+  }
+  s.edges = total / 2;
+  s.mean_degree = g.empty() ? 0 : static_cast<double>(total) / static_cast<double>(g.size());
+  return s;
+}
+
+GraphGrowth measure_claims10_11(const TriangulationStudy& st) {
+  GraphGrowth out;
+  EdgeGraph g(st.delaunay.points.size());
+  for (const auto& t : st.weighted) {
+    add_triangulation_edges(g, t.mesh);
+    out.stage.push_back("+" + t.label);
+    out.stats.push_back(measure_graph(g, st.delaunay));
+  }
+  if (!st.trajectories.empty()) {
+    add_trajectory_edges(g, st.trajectories);
+    out.stage.push_back("+trajectories");
+    out.stats.push_back(measure_graph(g, st.delaunay));
+  }
+  return out;
+}
+
+// ---- Sliver Theorem ----------------------------------------------------------------------
+
+Exact sigma2(const std::array<EPoint, 4>& t) {
+  const Exact det = geometry::det3(EPoint(t[1] - t[0]), EPoint(t[2] - t[0]), EPoint(t[3] - t[0]));
+  Exact l2 = -1;
+  for (int i = 0; i < 4; ++i)
+    for (int j = i + 1; j < 4; ++j) {
+      const Exact d2 = geometry::squared_distance(t[i], t[j]);
+      if (l2 < 0 || d2 < l2) l2 = d2;
+    }
+  return det * det / (36 * l2 * l2 * l2);
+}
+
+std::pair<long, Exact> covered_by_slivers(const exudation::PumpTrajectory<Exact>& tr, const PeriodicMesh& m,
+                                          const Exact& threshold2) {
+  std::vector<std::pair<Exact, Exact>> iv;
+  for (const auto& l : tr.lifetimes) {
+    std::array<EPoint, 4> t;
+    for (int i = 0; i < 4; ++i) t[i] = at(m, l.cone[i].v, l.cone[i].o);
+    if (!(sigma2(t) < threshold2)) continue;
+    const Exact lo = l.from < 0 ? Exact(0) : l.from;
+    const Exact hi = l.to > tr.t_max ? tr.t_max : l.to;
+    if (lo < hi) iv.emplace_back(lo, hi);
+  }
+  std::sort(iv.begin(), iv.end());
+  Exact covered = 0, cur_lo = 0, cur_hi = -1;
+  for (const auto& x : iv) {
+    if (cur_hi < 0 || x.first > cur_hi) {
+      if (cur_hi >= 0) covered += cur_hi - cur_lo;
+      cur_lo = x.first;
+      cur_hi = x.second;
+    } else if (x.second > cur_hi) {
+      cur_hi = x.second;
+    }
+  }
+  if (cur_hi >= 0) covered += cur_hi - cur_lo;
+  return {static_cast<long>(iv.size()), sgn(tr.t_max) > 0 ? Exact(covered / tr.t_max) : Exact(0)};
+}
+
+SliverTheoremResult measure_sliver_theorem(const TriangulationStudy& st, const std::vector<double>& thresholds) {
+  SliverTheoremResult r;
+  const auto min_sigma2 = [](const PeriodicMesh& m) {
+    Exact best = -1;
+    for (const auto& c : m.cells) {
+      const Exact s2 = sigma2(m.exact_tetrahedron(c));
+      if (best < 0 || s2 < best) best = s2;
+    }
+    return best;
+  };
+  if (!st.weighted.empty()) r.min_sigma2_delaunay = min_sigma2(st.weighted[0].mesh);
+  if (st.weighted.size() > 1) r.min_sigma2_exuded = min_sigma2(st.weighted[1].mesh);
+  for (double th : thresholds) {
+    PigeonholeStats ps;
+    ps.threshold = th;
+    const Exact th2 = Exact(th) * Exact(th);
+    double sum_n = 0, sum_f = 0;
+    for (const auto& tr : st.trajectories) {
+      const auto [count, frac] = covered_by_slivers(tr, st.delaunay, th2);
+      ps.max_subintervals = std::max(ps.max_subintervals, count);
+      sum_n += static_cast<double>(count);
+      const double f = frac.get_d();
+      sum_f += f;
+      ps.max_covered_fraction = std::max(ps.max_covered_fraction, f);
+      if (frac == 1) ++ps.fully_covered;
+    }
+    if (!st.trajectories.empty()) {
+      ps.mean_subintervals = sum_n / static_cast<double>(st.trajectories.size());
+      ps.mean_covered_fraction = sum_f / static_cast<double>(st.trajectories.size());
+    }
+    r.pigeonhole.push_back(ps);
+  }
+  return r;
+}
+
+PaperConstants paper_constants(const Exact& rho0, const Exact& omega0) {
+  const auto cc = constants::evaluate_claim_constants(rho0, omega0, 30);
+  const auto mid = [&](const char* n) { return cc.get(n).mid_double(); };
+  PaperConstants k{};
+  k.log10_cT = mid("log10_cT");
+  k.log10_rho1 = mid("log10_rho1");
+  k.log10_C8 = -mid("log10_c8");
+  k.log10_eta0 = mid("log10_eta0");
+  k.log10_c9 = std::log10((1 - omega0.get_d()) / 2);
+  k.log10_log10_nu0 = mid("log10_log10_nu0");
+  k.log10_log10_delta0 = mid("log10_log10_delta0");
+  k.log10_neg_log10_sigma0 = mid("log10_neg_log10_sigma0");
+  return k;
+}
+
+// ---- registry rows -----------------------------------------------------------------------
+
+namespace {
+
+/// What the rows sample from at one (rho0, omega0).
+struct RegistryData {
+  std::unique_ptr<TriangulationStudy> study;
+  std::vector<Configuration> c6, c7, c8, c10, c15;
+  double lo_log10_log10_nu0 = kInf, lo_log10_log10_delta0 = kInf, lo_log10_neg_log10_sigma0 = kInf;
+};
+
+std::string key_of(const Exact& r, const Exact& w) { return r.get_str() + "/" + w.get_str(); }
+
+const RegistryData& registry_data(const Exact& rho0, const Exact& omega0) {
+  static std::mutex mu;
+  static std::map<std::string, std::unique_ptr<RegistryData>> cache;
+  std::lock_guard<std::mutex> lock(mu);
+  auto& slot = cache[key_of(rho0, omega0)];
+  if (slot) return *slot;
+  slot = std::make_unique<RegistryData>();
+  RegistryData& d = *slot;
+  if (!triangulation_backend_available()) return d;
+  TriangulationStudyOptions o;
+  o.rho0 = rho0;
+  o.omega0 = omega0;
+  o.n = 100;
+  o.random_assignments = 1;
+  try {
+    d.study = std::make_unique<TriangulationStudy>(build_triangulation_study(o));
+  } catch (const std::exception&) {
+    d.study.reset();
+    return d;
+  }
+  const auto cc = constants::evaluate_claim_constants(rho0, omega0, 30);
+  d.lo_log10_log10_nu0 = lo_double(cc.get("log10_log10_nu0"));
+  d.lo_log10_log10_delta0 = lo_double(cc.get("log10_log10_delta0"));
+  d.lo_log10_neg_log10_sigma0 = lo_double(cc.get("log10_neg_log10_sigma0"));
+  const TriangulationStudy& s = *d.study;
+  if (!s.ratio_reached) return d;
+  const PeriodicMesh& del = s.delaunay;
+  const EdgeGraph gd = graph_of(del);
+  // Claim 6: x, z and the Delaunay neighbours of x.
+  for (const auto& c : del.cells) {
+    const auto t = del.exact_tetrahedron(c);
+    auto cs = geometry::circumsphere(t[0], t[1], t[2], t[3]);
+    if (!cs) continue;
+    for (int i = 0; i < 4; ++i)
+      for (int k = 0; k < 2; ++k) {
+        Configuration cf;
+        const EPoint z = k == 0 ? cs->point : Exact(1, 2) * (cs->point + t[i]);
+        cf.points = {WPoint{t[i], 0}, WPoint{z, 0}};
+        for (const auto& e : gd[c.vertex[i]])
+          cf.others.push_back(
+              WPoint{at(del, e.q, Offset{e.o[0] + c.offset[i][0], e.o[1] + c.offset[i][1], e.o[2] + c.offset[i][2]}), 0});
+        d.c6.push_back(std::move(cf));
+      }
+  }
+  // Claims 7, 8: cells and triangles of every weighted triangulation (Delaunay included).
+  for (const auto& wt : s.weighted)
+    for (const auto& c : wt.mesh.cells) {
+      Configuration cf;
+      for (int i = 0; i < 4; ++i) cf.points.push_back(wat(wt.mesh, c.vertex[i], c.offset[i]));
+      for (int f = 0; f < 4; ++f) {
+        Configuration tri;
+        for (int i = 0; i < 4; ++i)
+          if (i != f) tri.points.push_back(cf.points[i]);
+        d.c8.push_back(std::move(tri));
+      }
+      if (wt.label == "exuded") d.c15.push_back(cf);
+      d.c7.push_back(std::move(cf));
+    }
+  // Claims 10, 11: p and its neighbours in G.
+  EdgeGraph g(del.points.size());
+  for (const auto& wt : s.weighted) add_triangulation_edges(g, wt.mesh);
+  add_trajectory_edges(g, s.trajectories);
+  for (size_t p = 0; p < g.size(); ++p) {
+    Configuration cf;
+    cf.points = {WPoint{at(del, static_cast<int>(p), Offset{0, 0, 0}), 0}};
+    for (const auto& e : g[p]) cf.others.push_back(WPoint{at(del, e.q, e.o), 0});
+    d.c10.push_back(std::move(cf));
+  }
+  return d;
+}
+
+Configuration pick(const std::vector<Configuration>& v, Rng& rng) {
+  if (v.empty()) return {};
+  return v[rng.next() % v.size()];
+}
+
+const std::string kStudy =
+    "a seeded uniform set of 100 points (seed 1) refined to Ratio Property [rho0] (exactly), its "
+    "periodic Delaunay triangulation, the exuder's weights and one random admissible assignment "
+    "(P^2 = u omega0^2 N(p)^2, u in [0, 0.999]), all checked exactly against Weight Property [omega0]; "
+    "every weighted triangulation rebuilt by CGAL's periodic regular triangulation";
+
+std::string no_study(const Configuration& cf) {
+  return cf.points.empty() ? "no triangulation (CGAL backend not linked, or Ratio Property [rho0] not reached)" : "";
+}
+
+/// P_i^2 <= omega0^2 |p_i - p_j|^2 within the configuration (N(p) <= every edge at p).
+std::string local_weight_property(const Configuration& cf, const Context& ctx) {
+  return check_weight_property(cf.points, ctx.omega0);
+}
+
+/// held/log10 ratio of "measured <= K" when only log10 log10 K >= lo is known (K astronomic).
+StepOutcome astronomic_le(double log10_measured, double lo_log10_log10_k) {
+  if (!std::isfinite(lo_log10_log10_k)) return {Verdict::undecided, kInf};
+  const double log10_k = lo_log10_log10_k > 300 ? kInf : std::pow(10.0, lo_log10_log10_k);
+  if (log10_measured < log10_k) return {Verdict::held, log10_measured - log10_k};
+  return {Verdict::undecided, log10_measured - log10_k};
+}
+
+ClaimCheck claim6() {
+  ClaimCheck c;
+  c.number = 6;
+  c.title = "Talmor: N(z) <= c_T N(x) for empty spheres through x (real triangulations)";
+  c.statement = "Del S with Ratio Property [rho0], (z, Z^2) empty through x in S: N(z) <= c_T N(x), "
+                "c_T = 64 rho0^2 M^c";
+  c.hypotheses = kStudy + "; x a vertex, z its Voronoi vertices (circumcentres) and the midpoints of x z";
+  c.steps = {{"empty", "|z - x| <= |z - y| for every Delaunay neighbour y of x", StepKind::inequality, StepRole::step},
+             {"as_printed", "N(z) <= c_T N(x), c_T = rho1 / (1 + omega0)", StepKind::inequality, StepRole::conclusion}};
+  c.sample = [](Rng& rng, const Context& ctx) { return pick(registry_data(ctx.rho0, ctx.omega0).c6, rng); };
+  c.check_hypotheses = [](const Configuration& cf, const Context&) { return no_study(cf); };
+  c.evaluate = [](const Configuration& cf, const Context& ctx, std::vector<StepOutcome>& out) {
+    const EPoint& x = cf.points[0].point;
+    const EPoint& z = cf.points[1].point;
+    Exact nx = -1, nz = -1;
+    for (const auto& y : cf.others) {
+      const Exact a = geometry::squared_distance(x, y.point), b = geometry::squared_distance(z, y.point);
+      if (nx < 0 || a < nx) nx = a;
+      if (nz < 0 || b < nz) nz = b;
+    }
+    const Exact zx = geometry::squared_distance(z, x);
+    out[0] = {le(zx, nz), log10_ratio_from_squares(zx, nz)};
+    // c_T^2 = rho1^2 / (1 + omega0)^2, enclosed exactly.
+    const Exact s = (1 + ctx.omega0) * (1 + ctx.omega0);
+    out[1] = {le_enclosed(Exact(nz * s), ctx.k.rho1_sq_lo, ctx.k.rho1_sq_hi, nx),
+              log10_ratio_from_squares(Exact(nz * s), ctx.k.rho1_sq_lo * nx)};
+  };
+  return c;
+}
+
+ClaimCheck claim7() {
+  ClaimCheck c;
+  c.number = 7;
+  c.title = "weighted ratio property: Z/L <= rho1 on cells of Del S^ (real triangulations)";
+  c.statement = "Del S with Ratio Property [rho0], S^ with Weight Property [omega0], pqrs in Del S^: "
+                "Z/L <= rho1 = (1 + omega0) c_T";
+  c.hypotheses = kStudy + "; a cell of one of the weighted triangulations (Delaunay included)";
+  c.steps = {{"local_weight", "P^2 <= omega0^2 |p - q|^2 within the cell (N(p) <= L)", StepKind::inequality,
+              StepRole::step},
+             {"as_printed", "Z <= rho1 L", StepKind::inequality, StepRole::conclusion}};
+  c.sample = [](Rng& rng, const Context& ctx) { return pick(registry_data(ctx.rho0, ctx.omega0).c7, rng); };
+  c.check_hypotheses = [](const Configuration& cf, const Context&) { return no_study(cf); };
+  c.evaluate = [](const Configuration& cf, const Context& ctx, std::vector<StepOutcome>& out) {
+    out[0] = identity_outcome(local_weight_property(cf, ctx).empty());
+    out[0].log10_ratio = 0;
+    auto os = geometry::orthosphere(cf.points[0], cf.points[1], cf.points[2], cf.points[3]);
+    if (!os) return;
+    const Exact l2 = shortest_edge2(cf.points);
+    out[1] = {le_enclosed(os->weight, ctx.k.rho1_sq_lo, ctx.k.rho1_sq_hi, l2),
+              log10_ratio_from_squares(os->weight, ctx.k.rho1_sq_lo * l2)};
+  };
+  return c;
+}
+
+ClaimCheck claim8() {
+  ClaimCheck c;
+  c.number = 8;
+  c.title = "edge lengths within triangles of Del S^: |p - r| <= C8 |p - q| (real triangulations)";
+  c.statement = "Del S with Ratio Property [rho0], S^ with Weight Property [omega0], pqr in Del S^: "
+                "c8 |p - q| <= |p - r| <= C8 |p - q|, C8 = 1/c8 = 2 rho1 / sqrt(1 - 4 omega0^2)";
+  c.hypotheses = kStudy + "; a facet of a cell of one of the weighted triangulations";
+  c.steps = {{"edge_le_2X", "longest edge <= 2X (X the circumradius)", StepKind::inequality, StepRole::step},
+             {"claim4", "sqrt(1 - 4 omega0^2) X <= Y (Y the orthocircle radius, Claim 4)", StepKind::inequality,
+              StepRole::step, "Weight Property [omega0] on the triangle's vertices"},
+             {"as_printed", "longest / shortest edge <= C8", StepKind::inequality, StepRole::conclusion}};
+  c.sample = [](Rng& rng, const Context& ctx) { return pick(registry_data(ctx.rho0, ctx.omega0).c8, rng); };
+  c.check_hypotheses = [](const Configuration& cf, const Context&) { return no_study(cf); };
+  c.evaluate = [](const Configuration& cf, const Context& ctx, std::vector<StepOutcome>& out) {
+    const auto& p = cf.points;
+    Exact e[3] = {geometry::squared_distance(p[0].point, p[1].point),
+                  geometry::squared_distance(p[0].point, p[2].point),
+                  geometry::squared_distance(p[1].point, p[2].point)};
+    const Exact hi = std::max({e[0], e[1], e[2]}), lo = std::min({e[0], e[1], e[2]});
+    auto cc = geometry::circumcircle(p[0].point, p[1].point, p[2].point);
+    auto oc = geometry::orthocircle(p[0], p[1], p[2]);
+    if (!cc || !oc) return;
+    out[0] = {le(hi, Exact(4 * cc->weight)), log10_ratio_from_squares(hi, Exact(4 * cc->weight))};
+    const Exact k = 1 - 4 * ctx.omega0 * ctx.omega0;
+    out[1] = {le(Exact(k * cc->weight), oc->weight), log10_ratio_from_squares(Exact(k * cc->weight), oc->weight)};
+    // (hi/lo)^2 <= C8^2 = 4 rho1^2 / k  <=>  k hi <= 4 rho1^2 lo.
+    out[2] = {le_enclosed(Exact(k * hi), ctx.k.rho1_sq_lo, ctx.k.rho1_sq_hi, Exact(4 * lo)),
+              log10_ratio_from_squares(Exact(k * hi), Exact(4 * ctx.k.rho1_sq_lo * lo))};
+  };
+  return c;
+}
+
+ClaimCheck claim10or11(int number) {
+  ClaimCheck c;
+  c.number = number;
+  const bool nu = number == 10;
+  c.title = nu ? "length variation nu(p, G) <= nu0, G = edges met (under-approximates K)"
+               : "degree of p in G <= delta0, G = edges met (under-approximates K)";
+  c.statement = nu ? "Del S with Ratio Property [rho0]: nu(p, G) <= nu0 for every p, G the edges of K"
+                   : "Del S with Ratio Property [rho0]: every p belongs to at most delta0 = (2 nu0^2 + 1)^3 edges of K";
+  c.hypotheses = kStudy + "; G = the edges of those triangulations plus every star cell met while pumping each "
+                          "vertex over W(p) in Del S (exact), a subgraph of K";
+  c.steps = {{nu ? "as_printed" : "as_printed",
+              nu ? "longest / shortest edge of G at p <= nu0 (log10 log10 nu0 ~ 1668 at rho0 = 1)"
+                 : "deg_G(p) <= delta0",
+              StepKind::inequality, StepRole::conclusion}};
+  c.sample = [](Rng& rng, const Context& ctx) { return pick(registry_data(ctx.rho0, ctx.omega0).c10, rng); };
+  c.check_hypotheses = [](const Configuration& cf, const Context&) {
+    if (!no_study(cf).empty()) return no_study(cf);
+    return cf.others.empty() ? std::string("isolated vertex") : std::string();
+  };
+  c.evaluate = [nu](const Configuration& cf, const Context& ctx, std::vector<StepOutcome>& out) {
+    const RegistryData& d = registry_data(ctx.rho0, ctx.omega0);
+    if (nu) {
+      Exact lo = -1, hi = -1;
+      for (const auto& y : cf.others) {
+        const Exact d2 = geometry::squared_distance(cf.points[0].point, y.point);
+        if (lo < 0 || d2 < lo) lo = d2;
+        if (hi < 0 || d2 > hi) hi = d2;
+      }
+      out[0] = astronomic_le(0.5 * log10_ratio(hi, lo), d.lo_log10_log10_nu0);
+    } else {
+      out[0] = astronomic_le(std::log10(static_cast<double>(cf.others.size())), d.lo_log10_log10_delta0);
+    }
+  };
+  return c;
+}
+
+ClaimCheck sliver_theorem() {
+  ClaimCheck c;
+  c.number = 15;
+  c.title = "Sliver Theorem: sigma > sigma0 after weight assignment (exuded cells)";
+  c.statement = "Del S with Ratio Property [rho0]: some S^ with Weight Property [omega0] has sigma > sigma0 for "
+                "every pqrs in Del S^, sigma0 = c5 (1 - 4w^2) w^2 / (8 c12 rho1^2 nu0^2 (2 nu0^2 + 1)^9)";
+  c.hypotheses = kStudy + "; a cell of the exuded triangulation (the algorithm's S^)";
+  c.steps = {{"local_weight", "P^2 <= omega0^2 |p - q|^2 within the cell", StepKind::inequality, StepRole::step},
+             {"as_printed", "sigma0 < sigma (reported as log10(sigma0 / sigma))", StepKind::inequality,
+              StepRole::conclusion}};
+  c.sample = [](Rng& rng, const Context& ctx) { return pick(registry_data(ctx.rho0, ctx.omega0).c15, rng); };
+  c.check_hypotheses = [](const Configuration& cf, const Context&) { return no_study(cf); };
+  c.evaluate = [](const Configuration& cf, const Context& ctx, std::vector<StepOutcome>& out) {
+    const RegistryData& d = registry_data(ctx.rho0, ctx.omega0);
+    out[0] = identity_outcome(local_weight_property(cf, ctx).empty());
+    out[0].log10_ratio = 0;
+    std::array<EPoint, 4> t;
+    for (int i = 0; i < 4; ++i) t[i] = cf.points[i].point;
+    const Exact s2 = sigma2(t);
+    // sigma0 < sigma  <=>  -log10 sigma < -log10 sigma0 = 10^(log10 -log10 sigma0).
+    out[1] = astronomic_le(-0.5 * log10_abs(s2), d.lo_log10_neg_log10_sigma0);
+  };
+  return c;
+}
+
+}  // namespace
+
+const TriangulationStudy* registry_study(const Exact& rho0, const Exact& omega0) {
+  return registry_data(rho0, omega0).study.get();
+}
+
+void append_triangulation_claims(std::vector<ClaimCheck>& out) {
+  out.push_back(claim6());
+  out.push_back(claim7());
+  out.push_back(claim8());
+  out.push_back(claim10or11(10));
+  out.push_back(claim10or11(11));
+  out.push_back(sliver_theorem());
+}
+
+}  // namespace sliverkit::claims

@@ -1,0 +1,177 @@
+// SPDX-License-Identifier: MIT
+// Claims 6-11 and the Sliver Theorem ("Sliver Exudation", Sections 5-6) measured on real
+// periodic triangulations (issue 7): a seeded uniform set refined to Ratio Property [rho0],
+// its Delaunay triangulation, weighted Delaunay triangulations with Weight Property [omega0]
+// (the exuder's weights and random admissible weights), and every vertex's pumping
+// trajectory.  Each measure_* function reads only PeriodicMesh snapshots and pumping
+// trajectories and decides in exact rationals; the paper's constants come from
+// src/constants in log form.  Registered as rows of `sliverkit claims` (Claims 6-11 and 15,
+// the Sliver Theorem) by append_triangulation_claims().
+//
+// CGAL: sliverkit_core does not link CGAL, so build_triangulation_study() reaches
+// periodic_delaunay / periodic_regular / refine_to_ratio (sliverkit_cgal) through weak
+// references: every executable that links sliverkit_cgal and builds triangulations (the
+// command, the tests) resolves them; one that does not (experiments/bench_claims) sees
+// triangulation_backend_available() == false and the rows report "not_exercised".
+#pragma once
+#include "claims/claim_check.hpp"
+#include "exudation/pump.hpp"
+#include "triangulation/periodic_mesh.hpp"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace sliverkit::claims {
+
+using triangulation::PeriodicMesh;
+
+struct TriangulationStudyOptions {
+  size_t n = 120;              ///< uniform points before refinement
+  std::uint64_t seed = 1;
+  Exact rho0 = 1;              ///< Ratio Property [rho0] the refinement reaches
+  Exact omega0 = Exact(9, 20);  ///< Weight Property [omega0]
+  int random_assignments = 2;  ///< random admissible weight assignments (beside the exuder's)
+  bool trajectories = true;    ///< pump every vertex of Del S (exact) for K and the pigeonhole
+  size_t max_points = 0;       ///< refinement cap (0: 20 n + 200)
+};
+
+struct WeightedTriangulation {
+  std::string label;  ///< "delaunay", "exuded", "random-1", ...
+  PeriodicMesh mesh;  ///< cells and the weights P^2 (exact doubles)
+};
+
+struct TriangulationStudy {
+  TriangulationStudyOptions options;
+  bool ratio_reached = false;  ///< refinement reached max X/L <= rho0 (exactly)
+  double max_radius_edge = 0;  ///< max X/L of Del S
+  PeriodicMesh delaunay;
+  std::vector<Exact> nn2;                        ///< N(p)^2, exact
+  std::vector<WeightedTriangulation> weighted;   ///< [0] Delaunay, [1] exuded, then random
+  /// Every vertex pumped over W(p) = [0, omega0^2 N(p)^2] in Del S (the others at weight 0),
+  /// exact, with the lifetimes of every star cell met.
+  std::vector<exudation::PumpTrajectory<Exact>> trajectories;
+  double seconds = 0;
+};
+
+/// True when the CGAL-backed builders are linked in (see the header comment).
+bool triangulation_backend_available();
+/// Builds everything above; throws std::runtime_error if the backend is not linked.
+TriangulationStudy build_triangulation_study(const TriangulationStudyOptions& options);
+/// Random admissible weights: P^2 = u omega0^2 N(p)^2, u uniform in [0, 0.999] (as doubles,
+/// each checked exactly against omega0^2 N(p)^2).
+std::vector<double> random_admissible_weights(const std::vector<Exact>& nn2, const Exact& omega0,
+                                              std::uint64_t seed);
+
+// ---- Claim 6: N(z) <= c_T N(x) for empty spheres (z, Z^2) through x ------------------------
+
+struct Claim6Result {
+  long spheres = 0;            ///< (x, z) pairs tested
+  Exact max_ratio2 = 0;        ///< max (N(z)/N(x))^2
+  long circumspheres = 0;      ///< of which z a Voronoi vertex (Delaunay circumcentre)
+  Exact max_ratio2_circumcentres = 0;
+};
+/// x ranges over S0, z over the Voronoi vertices of x (circumcentres of the cells at x) and
+/// the midpoints of the segments from x to them (inside the convex Voronoi cell of x, so the
+/// sphere centred at z through x is empty).  For z in Vor(x), N(z) = min over the Delaunay
+/// neighbours y of x of |z - y| (the second-nearest point of z is a Delaunay neighbour of x).
+Claim6Result measure_claim6(const PeriodicMesh& delaunay, const std::vector<Exact>& nn2);
+
+// ---- Claim 7: Z/L <= rho1 over the cells of Del S^ ----------------------------------------
+
+struct RatioMax {
+  Exact max_ratio2 = 0;  ///< max of the squared ratio
+  long items = 0;
+  int worst = -1;        ///< index of the worst item (cell / triangle)
+};
+/// max (Z/L)^2 over the cells of a weighted Delaunay triangulation: Z^2 the orthosphere's
+/// squared radius (of the four weighted vertices), L the shortest edge.
+RatioMax measure_claim7(const PeriodicMesh& weighted);
+
+// ---- Claim 8: |p - r| <= C8 |p - q| for triangles pqr of Del S^ -----------------------------
+
+/// max (longest / shortest edge)^2 over the triangles (cell facets) of the triangulation:
+/// any two edges of a triangle share a vertex, so this is max |p - r|^2 / |p - q|^2.
+RatioMax measure_claim8(const PeriodicMesh& weighted);
+
+// ---- Claim 9: small angle between pq in T1 and pu in T2 implies |p - u| >= c9 |p - q| -------
+
+struct Claim9Result {
+  long pairs = 0;                     ///< edge pairs (pq in T1, pu in T2, q != u) examined
+  double min_ratio_below[3] = {1, 1, 1};  ///< min |pu|/|pq| among pairs with angle < 1, 5, 10 deg
+  long pairs_below[3] = {0, 0, 0};
+  double smallest_failing_angle = 180;  ///< smallest angle (deg) of a pair with |pu|/|pq| < c9
+  double c9 = 0;
+};
+Claim9Result measure_claim9(const std::vector<WeightedTriangulation>& ts, const Exact& omega0);
+
+// ---- Claims 10, 11: length variation and degree in G, an under-approximation of K ----------
+
+/// An edge p -> q + offset (q's copy in p's frame, p at offset 0), both directions stored.
+struct GraphEdge {
+  int q;
+  triangulation::Offset o;
+  bool operator<(const GraphEdge& e) const { return q != e.q ? q < e.q : o < e.o; }
+};
+/// G: adjacency of every vertex of S0, sorted, unique.
+using EdgeGraph = std::vector<std::vector<GraphEdge>>;
+/// Adds the edges of the cells of a triangulation.
+void add_triangulation_edges(EdgeGraph& g, const PeriodicMesh& mesh);
+/// Adds the edges of every star cell met during the trajectories (the cones' lifetimes).
+void add_trajectory_edges(EdgeGraph& g, const std::vector<exudation::PumpTrajectory<Exact>>& trs);
+
+struct GraphStats {
+  long edges = 0;              ///< undirected edges of G in one period
+  Exact max_nu2 = 0;           ///< max over p of nu(p, G)^2 = (longest / shortest edge at p)^2
+  int worst_nu = -1;
+  long max_degree = 0;
+  int worst_degree = -1;
+  double mean_degree = 0;
+  std::vector<double> nu;      ///< nu(p, G) per vertex (double, for distributions)
+  std::vector<long> degree;
+};
+GraphStats measure_graph(const EdgeGraph& g, const PeriodicMesh& mesh);
+
+/// G grown stage by stage: Delaunay, + exuded, + each random assignment, + trajectories.
+struct GraphGrowth {
+  std::vector<std::string> stage;
+  std::vector<GraphStats> stats;
+};
+GraphGrowth measure_claims10_11(const TriangulationStudy& study);
+
+// ---- Sliver Theorem ------------------------------------------------------------------------
+
+struct PigeonholeStats {
+  double threshold = 0;        ///< sigma threshold defining "sliver"
+  long max_subintervals = 0;   ///< max over p of the sliver cones met in p's sweep
+  double mean_subintervals = 0;
+  double max_covered_fraction = 0;   ///< max over p of |I(p)| / |W(p)|
+  double mean_covered_fraction = 0;
+  long fully_covered = 0;      ///< vertices with |I(p)| = |W(p)| (no sliver-free weight)
+};
+struct SliverTheoremResult {
+  Exact min_sigma2_delaunay = -1, min_sigma2_exuded = -1;  ///< min sigma^2 over cells
+  std::vector<PigeonholeStats> pigeonhole;
+};
+/// min sigma before and after exudation; per vertex, the subintervals (lifetimes of star cells
+/// with sigma < threshold) met during its sweep and the covered part I(p) of W(p).
+SliverTheoremResult measure_sliver_theorem(const TriangulationStudy& study, const std::vector<double>& thresholds);
+/// |I(p)| / |W(p)| and the number of sliver subintervals of one trajectory (exact union).
+std::pair<long, Exact> covered_by_slivers(const exudation::PumpTrajectory<Exact>& tr, const PeriodicMesh& mesh,
+                                          const Exact& threshold2);
+/// sigma^2 = 36 V^2 / L^6 ... = (6V)^2 / (36 L^6), exact; 0 for a flat tetrahedron.
+Exact sigma2(const std::array<geometry::Vec3<Exact>, 4>& t);
+
+/// The constants the rows compare with, midpoints of the enclosures (log10 forms).
+struct PaperConstants {
+  double log10_cT, log10_rho1, log10_C8, log10_eta0, log10_c9, log10_log10_nu0, log10_log10_delta0,
+      log10_neg_log10_sigma0;
+};
+PaperConstants paper_constants(const Exact& rho0, const Exact& omega0);
+
+/// Claims 6-11 and the Sliver Theorem (number 15) as registry rows.
+void append_triangulation_claims(std::vector<ClaimCheck>& out);
+/// The study the registry rows sample from at (rho0, omega0) (cached; built on first use).
+const TriangulationStudy* registry_study(const Exact& rho0, const Exact& omega0);
+
+}  // namespace sliverkit::claims

@@ -1,0 +1,268 @@
+// SPDX-License-Identifier: MIT
+// Claims 6-11 and the Sliver Theorem on a tiny seeded periodic set (issue 7): the measured
+// quantities agree with independent brute-force recomputations (so a wrong formula fails),
+// and each respects the paper's constant (they are astronomically loose: a failure here is
+// a bug, or a real counterexample to the paper).
+#include "claims/claim_check.hpp"
+#include "claims/runner.hpp"
+#include "claims/triangulation_claims.hpp"
+#include "geometry/orthosphere.hpp"
+#include "support/seed.hpp"
+#include "triangulation/periodic_triangulation.hpp"
+#include "triangulation/validate.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <chrono>
+#include <iostream>
+#include <set>
+
+using namespace sliverkit::claims;
+using sliverkit::geometry::Vec3;
+using sliverkit::triangulation::Offset;
+
+namespace {
+
+const TriangulationStudy& tiny_study() {
+  static const TriangulationStudy s = [] {
+    TriangulationStudyOptions o;
+    o.n = 100;
+    o.seed = sliverkit::testing::test_seed("claims_triangulation study", 3);
+    o.rho0 = 2;
+    o.omega0 = Exact(9, 20);
+    o.random_assignments = 1;
+    const auto t0 = std::chrono::steady_clock::now();
+    auto st = build_triangulation_study(o);
+    std::cerr << "tiny study: " << st.delaunay.points.size() << " points, "
+              << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s\n";
+    return st;
+  }();
+  return s;
+}
+
+Vec3<Exact> pt(const PeriodicMesh& m, int v, const Offset& o) { return m.exact_point(v, o); }
+
+/// Orthosphere by Gaussian elimination on the three power-distance equations
+/// 2 (p_i - p_0) . z = |p_i|^2 - |p_0|^2 - P_i^2 + P_0^2 (independent of geometry::orthosphere).
+Exact brute_orthoradius2(const std::array<WPoint, 4>& w) {
+  Exact a[3][4];
+  const auto n2 = [](const Vec3<Exact>& v) { return Exact(v.x * v.x + v.y * v.y + v.z * v.z); };
+  for (int i = 0; i < 3; ++i) {
+    const auto& p = w[i + 1].point;
+    const auto& q = w[0].point;
+    a[i][0] = 2 * (p.x - q.x);
+    a[i][1] = 2 * (p.y - q.y);
+    a[i][2] = 2 * (p.z - q.z);
+    a[i][3] = n2(p) - n2(q) - w[i + 1].weight + w[0].weight;
+  }
+  for (int c = 0; c < 3; ++c) {
+    int piv = c;
+    while (sgn(a[piv][c]) == 0) ++piv;
+    for (int k = 0; k < 4; ++k) std::swap(a[c][k], a[piv][k]);
+    for (int r = 0; r < 3; ++r) {
+      if (r == c) continue;
+      const Exact f = a[r][c] / a[c][c];
+      for (int k = 0; k < 4; ++k) a[r][k] -= f * a[c][k];
+    }
+  }
+  const Vec3<Exact> z{a[0][3] / a[0][0], a[1][3] / a[1][1], a[2][3] / a[2][2]};
+  const auto d = [&](int i) {
+    const auto v = w[i].point;
+    return Exact((v.x - z.x) * (v.x - z.x) + (v.y - z.y) * (v.y - z.y) + (v.z - z.z) * (v.z - z.z) - w[i].weight);
+  };
+  for (int i = 1; i < 4; ++i) REQUIRE(d(i) == d(0));  // orthogonal to all four
+  return d(0);
+}
+
+}  // namespace
+
+TEST_CASE("the tiny study: Ratio Property reached, Weight Property exact", "[claims_triangulation]") {
+  const auto& s = tiny_study();
+  REQUIRE(s.ratio_reached);
+  REQUIRE(s.weighted.size() == 3);  // delaunay, exuded, random-1
+  CHECK(s.weighted[1].label == "exuded");
+  const Exact w2 = s.options.omega0 * s.options.omega0;
+  for (const auto& t : s.weighted)
+    for (size_t i = 0; i < t.mesh.weights.size(); ++i) {
+      CHECK(t.mesh.weights[i] >= 0);
+      CHECK(Exact(t.mesh.weights[i]) <= w2 * s.nn2[i]);
+    }
+  CHECK(s.trajectories.size() == s.delaunay.points.size());
+}
+
+// Also the strong references that link the CGAL-backed builders into this executable (the
+// study reaches them through weak references, see triangulation_claims.hpp).
+TEST_CASE("the tiny study's triangulations are exactly (weighted) Delaunay", "[claims_triangulation]") {
+  const auto& s = tiny_study();
+  REQUIRE(triangulation_backend_available());
+  CHECK(sliverkit::triangulation::is_delaunay_exact(s.delaunay).ok);
+  size_t diff = 0;
+  CHECK(sliverkit::triangulation::same_cells(sliverkit::triangulation::periodic_delaunay(s.delaunay.points),
+                                             s.delaunay, &diff));
+  for (const auto& t : s.weighted) {
+    INFO(t.label);
+    const auto v = sliverkit::triangulation::is_regular_exact(t.mesh);
+    CHECK(v.ok);
+    CHECK(v.missing_vertices == 0);
+    CHECK(sliverkit::triangulation::same_cells(
+        sliverkit::triangulation::periodic_regular(t.mesh.points, t.mesh.weights, nullptr), t.mesh, &diff));
+  }
+}
+
+TEST_CASE("Claim 7: max Z/L agrees with brute force and is below rho1", "[claims_triangulation][claim7]") {
+  const auto& s = tiny_study();
+  const auto k = paper_constants(s.options.rho0, s.options.omega0);
+  for (const auto& t : s.weighted) {
+    INFO(t.label);
+    const RatioMax r = measure_claim7(t.mesh);
+    Exact brute = 0;
+    for (const auto& c : t.mesh.cells) {
+      std::array<WPoint, 4> w;
+      for (int i = 0; i < 4; ++i) w[i] = {pt(t.mesh, c.vertex[i], c.offset[i]), Exact(t.mesh.weights[c.vertex[i]])};
+      Exact l2 = -1;
+      for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j)
+          if (i != j) {
+            const Exact d2 = sliverkit::geometry::squared_distance(w[i].point, w[j].point);
+            if (l2 < 0 || d2 < l2) l2 = d2;
+          }
+      const Exact ratio2 = brute_orthoradius2(w) / l2;
+      if (ratio2 > brute) brute = ratio2;
+    }
+    CHECK(r.items == static_cast<long>(t.mesh.cells.size()));
+    CHECK(r.max_ratio2 == brute);
+    // Z/L >= 1/2 for any tetrahedron with small weights (Z is about X >= L/2).
+    CHECK(r.max_ratio2 > Exact(1, 4));
+    CHECK(0.5 * log10_abs(r.max_ratio2) < k.log10_rho1);
+  }
+}
+
+TEST_CASE("Claim 8: max edge ratio within triangles agrees with brute force, below C8", "[claims_triangulation][claim8]") {
+  const auto& s = tiny_study();
+  const auto k = paper_constants(s.options.rho0, s.options.omega0);
+  for (const auto& t : s.weighted) {
+    INFO(t.label);
+    const RatioMax r = measure_claim8(t.mesh);
+    // Brute force: the distinct triangles as sets of vertex copies (translated so the smallest
+    // copy has offset 0), each edge ratio |p - r| / |p - q| over the ordered pairs at p.
+    std::set<std::vector<std::pair<int, Offset>>> seen;
+    Exact brute = 0;
+    for (const auto& c : t.mesh.cells)
+      for (int f = 0; f < 4; ++f) {
+        std::vector<std::pair<int, Offset>> tri;
+        for (int i = 0; i < 4; ++i)
+          if (i != f) tri.push_back({c.vertex[i], c.offset[i]});
+        std::sort(tri.begin(), tri.end());
+        const Offset base = tri[0].second;
+        for (auto& x : tri)
+          for (int d = 0; d < 3; ++d) x.second[d] -= base[d];
+        if (!seen.insert(tri).second) continue;
+        for (int p = 0; p < 3; ++p)
+          for (int q = 0; q < 3; ++q)
+            for (int u = 0; u < 3; ++u) {
+              if (p == q || p == u || q == u) continue;
+              const auto P = pt(t.mesh, tri[p].first, tri[p].second);
+              const Exact a = sliverkit::geometry::squared_distance(P, pt(t.mesh, tri[q].first, tri[q].second));
+              const Exact b = sliverkit::geometry::squared_distance(P, pt(t.mesh, tri[u].first, tri[u].second));
+              if (a / b > brute) brute = a / b;
+            }
+      }
+    // Each triangle is a facet of two cells.
+    CHECK(static_cast<long>(seen.size()) * 2 == r.items);
+    CHECK(r.max_ratio2 == brute);
+    CHECK(r.max_ratio2 >= 1);
+    CHECK(0.5 * log10_abs(r.max_ratio2) < k.log10_C8);
+  }
+}
+
+TEST_CASE("Claim 6: N(z) from Delaunay neighbours equals brute force over S; below c_T", "[claims_triangulation][claim6]") {
+  const auto& s = tiny_study();
+  const auto& m = s.delaunay;
+  const auto r = measure_claim6(m, s.nn2);
+  CHECK(r.spheres == 8 * static_cast<long>(m.cells.size()));
+  // At a circumcentre, N(z) = Z and N(x) <= an edge <= 2Z: the ratio is at least 1/2.
+  CHECK(r.max_ratio2_circumcentres >= Exact(1, 4));
+  CHECK(r.max_ratio2 >= r.max_ratio2_circumcentres);
+  const auto k = paper_constants(s.options.rho0, s.options.omega0);
+  CHECK(0.5 * log10_abs(r.max_ratio2) < k.log10_cT);
+  // Brute force N(z) at the circumcentres of the first cells: second-smallest distance to
+  // all 27 periodic copies of S0.
+  for (size_t ci = 0; ci < std::min<size_t>(10, m.cells.size()); ++ci) {
+    const auto t = m.exact_tetrahedron(m.cells[ci]);
+    auto cs = sliverkit::geometry::circumsphere(t[0], t[1], t[2], t[3]);
+    REQUIRE(cs);
+    std::vector<Exact> d;
+    for (size_t v = 0; v < m.points.size(); ++v)
+      for (int a = -1; a <= 1; ++a)
+        for (int b = -1; b <= 1; ++b)
+          for (int c = -1; c <= 1; ++c) {
+            Offset o{a + m.cells[ci].offset[0][0], b + m.cells[ci].offset[0][1], c + m.cells[ci].offset[0][2]};
+            d.push_back(sliverkit::geometry::squared_distance(cs->point, pt(m, static_cast<int>(v), o)));
+          }
+    std::sort(d.begin(), d.end());
+    CHECK(d[1] == cs->weight);  // N(z) = Z at a Voronoi vertex
+  }
+}
+
+TEST_CASE("Claims 10, 11: G grows monotonically, degree matches brute force, below nu0/delta0", "[claims_triangulation][claim10]") {
+  const auto& s = tiny_study();
+  const auto gg = measure_claims10_11(s);
+  REQUIRE(gg.stats.size() == s.weighted.size() + 1);
+  for (size_t i = 1; i < gg.stats.size(); ++i) {
+    CHECK(gg.stats[i].edges >= gg.stats[i - 1].edges);
+    CHECK(gg.stats[i].max_nu2 >= gg.stats[i - 1].max_nu2);
+    CHECK(gg.stats[i].max_degree >= gg.stats[i - 1].max_degree);
+  }
+  // Brute-force degree in Del S: distinct neighbour copies of each vertex.
+  std::vector<std::set<std::pair<int, Offset>>> nb(s.delaunay.points.size());
+  for (const auto& c : s.delaunay.cells)
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j)
+        if (i != j) {
+          Offset o;
+          for (int d = 0; d < 3; ++d) o[d] = c.offset[j][d] - c.offset[i][d];
+          nb[c.vertex[i]].insert({c.vertex[j], o});
+        }
+  long maxdeg = 0;
+  for (const auto& x : nb) maxdeg = std::max<long>(maxdeg, static_cast<long>(x.size()));
+  CHECK(gg.stats[0].max_degree == maxdeg);
+  // nu(p, Del S) >= 1 and the nearest neighbour is the shortest edge at p.
+  for (size_t p = 0; p < s.delaunay.points.size(); ++p) CHECK(gg.stats[0].nu[p] >= 1.0);
+  const auto k = paper_constants(s.options.rho0, s.options.omega0);
+  CHECK(k.log10_log10_nu0 > 1);
+  CHECK(0.5 * log10_abs(gg.stats.back().max_nu2) < std::pow(10.0, std::min(300.0, k.log10_log10_nu0)));
+  CHECK(std::log10(static_cast<double>(gg.stats.back().max_degree)) <
+        std::pow(10.0, std::min(300.0, k.log10_log10_delta0)));
+}
+
+TEST_CASE("Sliver Theorem: min sigma after exudation, pigeonhole from the trajectories", "[claims_triangulation][theorem]") {
+  const auto& s = tiny_study();
+  const auto r = measure_sliver_theorem(s, {0.01, 0.05, 1.0});
+  REQUIRE(r.min_sigma2_exuded > 0);
+  const auto k = paper_constants(s.options.rho0, s.options.omega0);
+  CHECK(-0.5 * log10_abs(r.min_sigma2_exuded) < std::pow(10.0, std::min(300.0, k.log10_neg_log10_sigma0)));
+  for (const auto& p : r.pigeonhole) {
+    CHECK(p.max_covered_fraction <= 1.0);
+    CHECK(p.mean_covered_fraction <= p.max_covered_fraction);
+  }
+  // Every cone has sigma < 1 (sigma <= sqrt(2)/12 for any tetrahedron): W(p) fully covered.
+  CHECK(r.pigeonhole[2].fully_covered == static_cast<long>(s.trajectories.size()));
+  // Brute-force covered fraction for one vertex at threshold 1: the lifetimes tile W(p).
+  const auto& tr = s.trajectories[0];
+  const auto [count, frac] = covered_by_slivers(tr, s.delaunay, Exact(1));
+  CHECK(frac == 1);
+  CHECK(count == static_cast<long>(tr.lifetimes.size()));
+}
+
+TEST_CASE("registry rows 6-11 and 15 run and hold", "[claims_triangulation][registry]") {
+  const Context ctx = make_context(Exact(2), Exact(9, 20));
+  for (int n : {6, 7, 8, 10, 11, 15}) {
+    const ClaimCheck* c = find_claim_check(n);
+    REQUIRE(c != nullptr);
+    const ClaimRun run = run_claim(*c, {ctx}, 30, 1, false);
+    INFO("Claim " << n);
+    CHECK(run.samples == 30);
+    CHECK(claim_violations(*c, run) == 0);
+    CHECK(claim_status(*c, run) == "held_loose");
+  }
+}
