@@ -7,6 +7,7 @@
 // verified exactly, as `sliverkit exude` would apply it.  The double sweep runs beside it and
 // its proposal is compared.  --plot draws the skyline as the theory paper's Fig. 12.
 #include "cli/command.hpp"
+#include "io/gnuplot.hpp"
 #include "exudation/mesh.hpp"
 #include "exudation/pump.hpp"
 #include "io/parse_number.hpp"
@@ -103,41 +104,15 @@ std::string hexf(double x) {
   return buf;
 }
 
-std::string shell_quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-std::string gnuplot_string(const std::string& s) {
-  std::string q = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') q += '\\';
-    if (c != '\n') q += c;
-  }
-  return q + "\"";
-}
+using io::gnuplot_string;
 
 /// The skyline as a step plot (the theory paper's Fig. 12): weight P^2 on x, the star's
 /// minimum quality on y, the chosen weight marked.  Returns the PNG bytes.
 std::string skyline_png(const nlohmann::json& r, Criterion c) {
-  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0)
-    throw InputError("--plot needs gnuplot, which is not on PATH (Debian: apt-get install gnuplot-nox)");
-  std::string tmpl = (fs::temp_directory_path() / "sliverkit-pump-XXXXXX").string();
-  if (!mkdtemp(tmpl.data())) throw InputError("--plot: cannot create a temporary directory for gnuplot");
-  const fs::path dir = tmpl;
-  struct Cleanup {
-    fs::path p;
-    ~Cleanup() {
-      std::error_code ec;
-      fs::remove_all(p, ec);
-    }
-  } cleanup{dir};
-  const fs::path data = dir / "skyline.dat", script = dir / "plot.gp", png = dir / "plot.png", log = dir / "log";
   const auto& sky = r["skyline"];
   double ymax = 0;
+  std::ostringstream out;
   {
-    std::ofstream out(data);
     for (const auto& iv : sky) {
       out << g17(iv["lo_decimal"].get<double>()) << " " << g17(iv["quality"].get<double>()) << "\n";
       ymax = std::max(ymax, iv["quality"].get<double>());
@@ -145,13 +120,12 @@ std::string skyline_png(const nlohmann::json& r, Criterion c) {
     out << g17(sky.back()["hi_decimal"].get<double>()) << " " << g17(sky.back()["quality"].get<double>()) << "\n";
     out << "\n\n" << g17(r["weight"].get<double>()) << " " << g17(sky[r["best"].get<size_t>()]["quality"].get<double>())
         << "\n";
-    if (!out) throw InputError("--plot: cannot write the plot data");
   }
+  std::ostringstream gp;
   {
     const double tmax = r["t_max_decimal"].get<double>();
-    std::ofstream gp(script);
     gp << "set terminal pngcairo size 1000,650 noenhanced\n"
-       << "set output " << gnuplot_string(png.string()) << "\n"
+       << "set output \"plot.png\"\n"
        << "set title " << gnuplot_string("skyline of vertex " + std::to_string(r["vertex"].get<long>()) + " (" +
                                          std::to_string(sky.size()) + " intervals, criterion " +
                                          r["criterion"].get<std::string>() + "; theory paper, Fig. 12)")
@@ -163,27 +137,17 @@ std::string skyline_png(const nlohmann::json& r, Criterion c) {
        << "set key bottom right\n"
        << "set arrow from " << g17(r["weight"].get<double>()) << ", graph 0 to " << g17(r["weight"].get<double>())
        << ", graph 1 nohead dt 2 lc rgb \"#e41a1c\"\n"
-       << "plot " << gnuplot_string(data.string())
+       << "plot \"skyline.dat\""
        << " index 0 using 1:2 with steps lw 2 lc rgb \"#377eb8\" title \"skyline (min quality of the star)\", "
-       << gnuplot_string(data.string())
+       << "\"skyline.dat\""
        << " index 1 using 1:2 with points pt 7 ps 1.6 lc rgb \"#e41a1c\" title "
        << gnuplot_string("chosen weight " + g17(r["weight"].get<double>())) << "\n";
-    if (!gp) throw InputError("--plot: cannot write the gnuplot script");
   }
-  const std::string cmd = "gnuplot " + shell_quote(script.string()) + " >" + shell_quote(log.string()) + " 2>&1";
-  const int status = std::system(cmd.c_str());
-  if (status != 0 || !fs::exists(png)) {
-    std::ifstream l(log);
-    std::string first;
-    std::getline(l, first);
-    throw InputError("--plot: gnuplot failed (exit status " +
-                     std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")" +
-                     (first.empty() ? "" : ": " + first));
+  try {
+    return io::gnuplot_png(gp.str(), {{"skyline.dat", out.str()}});
+  } catch (const io::PlotError& e) {
+    throw InputError(std::string("--plot: ") + e.what());
   }
-  std::ifstream in(png, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 nlohmann::json pump_report(const PumpOptions& o) {

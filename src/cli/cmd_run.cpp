@@ -23,6 +23,7 @@
 #include "sliverkit_revision.h"
 #include "cli/command.hpp"
 #include "cli/exude_pipeline.hpp"
+#include "io/gnuplot.hpp"
 #include "cli/tet_report.hpp"
 #include "io/point_file.hpp"
 #include "pointsets/generators.hpp"
@@ -117,40 +118,15 @@ std::string fmt(const char* f, double v) {
   return buf;
 }
 
-std::string shell_quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-std::string gnuplot_string(const std::string& s) {
-  std::string q = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') q += '\\';
-    if (c != '\n') q += c;
-  }
-  return q + "\"";
-}
-
-bool have_gnuplot() { return std::system("command -v gnuplot >/dev/null 2>&1") == 0; }
+using io::gnuplot_string;
+using io::have_gnuplot;
 
 /// Histograms of several value sets (one curve each) as a PNG, log-scaled counts; bins of
 /// [lo, hi) computed here so the data are deterministic.
 std::string histogram_png(const std::string& title, const std::string& xlabel, const std::vector<std::string>& names,
                           const std::vector<std::vector<double>>& values, double lo, double hi, int bins) {
-  std::string tmpl = (fs::temp_directory_path() / "sliverkit-run-XXXXXX").string();
-  if (!mkdtemp(tmpl.data())) throw InputError("cannot create a temporary directory for gnuplot");
-  struct Cleanup {
-    fs::path p;
-    ~Cleanup() {
-      std::error_code ec;
-      fs::remove_all(p, ec);
-    }
-  } cleanup{tmpl};
-  const fs::path dir = tmpl, data = dir / "hist.dat", script = dir / "plot.gp", png = dir / "plot.png",
-                 log = dir / "log";
+  std::ostringstream out;
   {
-    std::ofstream out(data);
     const double w = (hi - lo) / bins;
     for (const auto& vs : values) {
       std::vector<long> count(static_cast<size_t>(bins), 0);
@@ -163,37 +139,27 @@ std::string histogram_png(const std::string& title, const std::string& xlabel, c
         out << fmt("%.9g", lo + (k + 0.5) * w) << " " << (count[static_cast<size_t>(k)] ? std::to_string(count[static_cast<size_t>(k)]) : "nan") << "\n";
       out << "\n\n";
     }
-    if (!out) throw InputError("cannot write the plot data");
   }
+  std::ostringstream gp;
   {
     static const char* colours[] = {"#000000", "#e41a1c", "#377eb8", "#4daf4a", "#984ea3", "#ff7f00"};
-    std::ofstream gp(script);
     gp << "set terminal pngcairo size 1000,720 noenhanced\n"
-       << "set output " << gnuplot_string(png.string()) << "\n"
+       << "set output \"plot.png\"\n"
        << "set title " << gnuplot_string(title) << "\n"
        << "set xlabel " << gnuplot_string(xlabel) << "\n"
        << "set ylabel \"tetrahedra per bin (log scale)\"\n"
        << "set logscale y\nset xrange [" << lo << ":" << hi << "]\nset key below\n"
        << "plot ";
     for (size_t i = 0; i < names.size(); ++i)
-      gp << (i ? ", " : "") << gnuplot_string(data.string()) << " index " << i << " using 1:2 with histeps lw "
+      gp << (i ? ", " : "") << "\"hist.dat\" index " << i << " using 1:2 with histeps lw "
          << (i == 0 ? 3 : 2) << " lc rgb \"" << colours[i % 6] << "\" title " << gnuplot_string(names[i]);
     gp << "\n";
-    if (!gp) throw InputError("cannot write the gnuplot script");
   }
-  const std::string cmd = "gnuplot " + shell_quote(script.string()) + " >" + shell_quote(log.string()) + " 2>&1";
-  const int status = std::system(cmd.c_str());
-  if (status != 0 || !fs::exists(png)) {
-    std::ifstream l(log);
-    std::string first;
-    std::getline(l, first);
-    throw InputError("gnuplot failed (exit status " + std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) +
-                     ")" + (first.empty() ? "" : ": " + first));
+  try {
+    return io::gnuplot_png(gp.str(), {{"hist.dat", out.str()}});
+  } catch (const io::PlotError& e) {
+    throw InputError(e.what());
   }
-  std::ifstream in(png, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 /// The weights file of the exude pipeline ("sliverkit-weights 1 N", then N hex floats).

@@ -5,6 +5,7 @@
 // regions of Fig. 3 show: good tetrahedra near the upper left corner, slivers reaching the
 // left boundary at small angle, needles at large ratio.  Rendered to PNG by gnuplot.
 #pragma once
+#include "io/gnuplot.hpp"
 #include "quality/statistics.hpp"
 
 #include <stdexcept>
@@ -13,10 +14,7 @@
 
 namespace sliverkit::quality {
 
-/// gnuplot is missing or failed; what() says which and how to fix it.
-struct PlotError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+using io::PlotError;  ///< gnuplot is missing or failed (src/io/gnuplot.hpp)
 
 /// The PNG bytes of the ratio-angle plot of `cells` (flat cells are skipped), zeta in
 /// `convention`.  Data and script go to a private temporary directory, removed afterwards.
