@@ -266,6 +266,7 @@ Claim9Result measure_claim9(const std::vector<WeightedTriangulation>& ts, const 
             const double deg = std::acos(c) * 180.0 / 3.14159265358979323846;
             const double ratio = lb / la;
             ++r.pairs;
+            r.smallest_angle = std::min(r.smallest_angle, deg);
             for (int k = 0; k < 3; ++k)
               if (deg < limits[k]) {
                 ++r.pairs_below[k];
@@ -472,10 +473,15 @@ const RegistryData& registry_data(const Exact& rho0, const Exact& omega0) {
   slot = std::make_unique<RegistryData>();
   RegistryData& d = *slot;
   if (!triangulation_backend_available()) return d;
+  // A few hundred points after refinement (refining to rho0 <= 1 multiplies n by about 15),
+  // so a row costs about a second; a rho0 the refinement cannot reach is tried once.
+  static std::map<std::string, bool> unreachable;
+  if (unreachable[rho0.get_str()]) return d;
   TriangulationStudyOptions o;
   o.rho0 = rho0;
   o.omega0 = omega0;
-  o.n = 100;
+  o.n = rho0 >= 2 ? 100 : 30;
+  o.max_points = 10 * o.n;
   o.random_assignments = 1;
   try {
     d.study = std::make_unique<TriangulationStudy>(build_triangulation_study(o));
@@ -483,6 +489,7 @@ const RegistryData& registry_data(const Exact& rho0, const Exact& omega0) {
     d.study.reset();
     return d;
   }
+  if (!d.study->ratio_reached) unreachable[rho0.get_str()] = true;
   const auto cc = constants::evaluate_claim_constants(rho0, omega0, 30);
   d.lo_log10_log10_nu0 = lo_double(cc.get("log10_log10_nu0"));
   d.lo_log10_log10_delta0 = lo_double(cc.get("log10_log10_delta0"));
@@ -540,7 +547,7 @@ Configuration pick(const std::vector<Configuration>& v, Rng& rng) {
 }
 
 const std::string kStudy =
-    "a seeded uniform set of 100 points (seed 1) refined to Ratio Property [rho0] (exactly), its "
+    "a seeded uniform set (seed 1; 30 points if rho0 < 2, else 100) refined to Ratio Property [rho0] (exactly), its "
     "periodic Delaunay triangulation, the exuder's weights and one random admissible assignment "
     "(P^2 = u omega0^2 N(p)^2, u in [0, 0.999]), all checked exactly against Weight Property [omega0]; "
     "every weighted triangulation rebuilt by CGAL's periodic regular triangulation";

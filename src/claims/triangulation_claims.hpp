@@ -102,6 +102,7 @@ struct Claim9Result {
   long pairs_below[3] = {0, 0, 0};
   double smallest_failing_angle = 180;  ///< smallest angle (deg) of a pair with |pu|/|pq| < c9
   double c9 = 0;
+  double smallest_angle = 180;  ///< smallest angle (deg) of any pair
 };
 Claim9Result measure_claim9(const std::vector<WeightedTriangulation>& ts, const Exact& omega0);
 
