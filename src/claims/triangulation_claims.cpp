@@ -458,7 +458,8 @@ namespace {
 /// What the rows sample from at one (rho0, omega0).
 struct RegistryData {
   std::unique_ptr<TriangulationStudy> study;
-  std::vector<Configuration> c6, c7, c8, c10, c15;
+  std::vector<Configuration> c6, c7, c8, c9, c10, c15;
+  double hi_log10_eta0 = kInf;
   double lo_log10_log10_nu0 = kInf, lo_log10_log10_delta0 = kInf, lo_log10_neg_log10_sigma0 = kInf;
 };
 
@@ -491,6 +492,7 @@ const RegistryData& registry_data(const Exact& rho0, const Exact& omega0) {
   }
   if (!d.study->ratio_reached) unreachable[rho0.get_str()] = true;
   const auto cc = constants::evaluate_claim_constants(rho0, omega0, 30);
+  d.hi_log10_eta0 = mpfr_get_d(cc.get("log10_eta0").hi(), MPFR_RNDU);
   d.lo_log10_log10_nu0 = lo_double(cc.get("log10_log10_nu0"));
   d.lo_log10_log10_delta0 = lo_double(cc.get("log10_log10_delta0"));
   d.lo_log10_neg_log10_sigma0 = lo_double(cc.get("log10_neg_log10_sigma0"));
@@ -528,6 +530,33 @@ const RegistryData& registry_data(const Exact& rho0, const Exact& omega0) {
       if (wt.label == "exuded") d.c15.push_back(cf);
       d.c7.push_back(std::move(cf));
     }
+  // Claim 9: at every p, for each ordered pair (T1, T2) of different triangulations, the pair
+  // of distinct edges pq in T1, pu in T2 with the smallest angle (the closest to eta0).
+  {
+    std::vector<EdgeGraph> gs;
+    for (const auto& wt : s.weighted) gs.push_back(graph_of(wt.mesh));
+    for (size_t i = 0; i < gs.size(); ++i)
+      for (size_t j = 0; j < gs.size(); ++j) {
+        if (i == j) continue;
+        for (size_t p = 0; p < del.points.size(); ++p) {
+          const EPoint P = at(del, static_cast<int>(p), Offset{0, 0, 0});
+          double best = -2;
+          Configuration cf;
+          for (const auto& eq : gs[i][p])
+            for (const auto& eu : gs[j][p]) {
+              if (eq.q == eu.q && eq.o == eu.o) continue;
+              const EPoint Q = at(del, eq.q, eq.o), U = at(del, eu.q, eu.o);
+              const auto a = geometry::convert<double>(EPoint(Q - P)), b = geometry::convert<double>(EPoint(U - P));
+              const double cosang = geometry::dot(a, b) / std::sqrt(geometry::squared_norm(a) * geometry::squared_norm(b));
+              if (cosang > best) {
+                best = cosang;
+                cf.points = {WPoint{P, 0}, WPoint{Q, 0}, WPoint{U, 0}};
+              }
+            }
+          if (!cf.points.empty()) d.c9.push_back(std::move(cf));
+        }
+      }
+  }
   // Claims 10, 11: p and its neighbours in G.
   EdgeGraph g(del.points.size());
   for (const auto& wt : s.weighted) add_triangulation_edges(g, wt.mesh);
@@ -655,6 +684,40 @@ ClaimCheck claim8() {
   return c;
 }
 
+ClaimCheck claim9() {
+  ClaimCheck c;
+  c.number = 9;
+  c.title = "small angle implies equal length across two weighted triangulations (real triangulations)";
+  c.statement = "Del S with Ratio Property [rho0], S^1, S^2 with Weight Property [omega0], pq in Del S^1, pu in "
+                "Del S^2: angle qpu < eta0 implies c9 |p - q| <= |p - u|, c9 = (1 - omega0)/2";
+  c.hypotheses = kStudy + "; at every p and every ordered pair of different triangulations, the two distinct "
+                          "edges pq, pu with the smallest angle";
+  c.steps = {{"angle_vs_eta0", "log10 sin(angle qpu) vs log10 eta0 (ratio reported; n/a: the angle is never small)",
+              StepKind::inequality, StepRole::step},
+             {"as_printed", "angle qpu < eta0  =>  (1 - omega0)/2 |p - q| <= |p - u|", StepKind::inequality,
+              StepRole::conclusion}};
+  c.sample = [](Rng& rng, const Context& ctx) { return pick(registry_data(ctx.rho0, ctx.omega0).c9, rng); };
+  c.check_hypotheses = [](const Configuration& cf, const Context&) { return no_study(cf); };
+  c.evaluate = [](const Configuration& cf, const Context& ctx, std::vector<StepOutcome>& out) {
+    const RegistryData& d = registry_data(ctx.rho0, ctx.omega0);
+    const EPoint a = cf.points[1].point - cf.points[0].point, b = cf.points[2].point - cf.points[0].point;
+    const Exact a2 = geometry::squared_norm(a), b2 = geometry::squared_norm(b);
+    const Exact sin2 = geometry::squared_norm(geometry::cross(a, b)) / (a2 * b2);
+    const bool acute = sgn(geometry::dot(a, b)) > 0;
+    // angle >= eta0 is certain when the angle is obtuse or sin(angle) > 10 eta0_hi (eta0 < 1e-800).
+    const double log10_sin = 0.5 * log10_abs(sin2);
+    out[0] = {Verdict::held, log10_sin - d.hi_log10_eta0};
+    if (!acute || log10_sin > d.hi_log10_eta0 + 1) {
+      out[1] = {Verdict::not_applicable, -kInf};
+      return;
+    }
+    // Small angle (never met): decide the ratio exactly, (1 - omega0)^2 a2 <= 4 b2.
+    const Exact c = (1 - ctx.omega0) * (1 - ctx.omega0);
+    out[1] = {le(Exact(c * a2), Exact(4 * b2)), log10_ratio_from_squares(Exact(c * a2), Exact(4 * b2))};
+  };
+  return c;
+}
+
 ClaimCheck claim10or11(int number) {
   ClaimCheck c;
   c.number = number;
@@ -726,6 +789,7 @@ void append_triangulation_claims(std::vector<ClaimCheck>& out) {
   out.push_back(claim6());
   out.push_back(claim7());
   out.push_back(claim8());
+  out.push_back(claim9());
   out.push_back(claim10or11(10));
   out.push_back(claim10or11(11));
   out.push_back(sliver_theorem());

@@ -257,7 +257,7 @@ TEST_CASE("Sliver Theorem: min sigma after exudation, pigeonhole from the trajec
   CHECK(count == static_cast<long>(tr.lifetimes.size()));
 }
 
-TEST_CASE("registry rows 6-11 and 15 run and hold", "[claims_triangulation][registry]") {
+TEST_CASE("registry rows 6-11 and 15 run; 6-8, 10, 11, 15 hold, 9 is vacuous", "[claims_triangulation][registry]") {
   const Context ctx = make_context(Exact(2), Exact(9, 20));
   for (int n : {6, 7, 8, 10, 11, 15}) {
     const ClaimCheck* c = find_claim_check(n);
@@ -268,6 +268,16 @@ TEST_CASE("registry rows 6-11 and 15 run and hold", "[claims_triangulation][regi
     CHECK(claim_violations(*c, run) == 0);
     CHECK(claim_status(*c, run) == "held_loose");
   }
+  // Claim 9: no pair of edges ever has an angle near eta0 (~1e-6026 at rho0 = 2): the
+  // implication is vacuous, every sample not applicable.
+  const ClaimCheck* c9 = find_claim_check(9);
+  REQUIRE(c9 != nullptr);
+  const ClaimRun run = run_claim(*c9, {ctx}, 30, 1, false);
+  CHECK(run.samples == 30);
+  CHECK(claim_violations(*c9, run) == 0);
+  CHECK(run.steps[1].held == 0);
+  CHECK(step_status(c9->steps[1], run.steps[1]) == "not_exercised");
+  CHECK(run.steps[0].sup_log10_ratio > 5000);  // log10(sin(min angle) / eta0)
 }
 
 // The empirical table of issue 7 (hidden: run with `test_claims_triangulation "[.table]"`,
