@@ -178,7 +178,7 @@ TEST_CASE("Claim 8: max edge ratio within triangles agrees with brute force, bel
   }
 }
 
-TEST_CASE("Claim 6: N(z) from Delaunay neighbours equals brute force over S; below c_T", "[claims_triangulation][claim6]") {
+TEST_CASE("Claim 6: N(z) from Delaunay neighbours equals brute force over S, below c_T", "[claims_triangulation][claim6]") {
   const auto& s = tiny_study();
   const auto& m = s.delaunay;
   const auto r = measure_claim6(m, s.nn2);
@@ -257,7 +257,7 @@ TEST_CASE("Sliver Theorem: min sigma after exudation, pigeonhole from the trajec
   CHECK(count == static_cast<long>(tr.lifetimes.size()));
 }
 
-TEST_CASE("registry rows 6-11 and 15 run; 6-8, 10, 11, 15 hold, 9 is vacuous", "[claims_triangulation][registry]") {
+TEST_CASE("registry rows 6-11 and 15 run, 6-8 10 11 15 hold, 9 is vacuous", "[claims_triangulation][registry]") {
   const Context ctx = make_context(Exact(2), Exact(9, 20));
   for (int n : {6, 7, 8, 10, 11, 15}) {
     const ClaimCheck* c = find_claim_check(n);
