@@ -22,6 +22,7 @@
 #include "constants/parameters.hpp"
 #include "exudation/exude.hpp"
 #include "exudation/pump.hpp"
+#include "io/gnuplot.hpp"
 #include "io/point_file.hpp"
 #include "pointsets/generators.hpp"
 #include "quality/sample_statistics.hpp"
@@ -196,57 +197,27 @@ double num(const Row& r, const std::string& key) {
 
 // ---------------------------------------------------------------- plots
 
-std::string shell_quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-std::string gp_string(const std::string& s) {
-  std::string q = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') q += '\\';
-    if (c != '\n') q += c;
-  }
-  return q + "\"";
-}
-
-/// Runs gnuplot on `script` (which writes "plot.png") with the data files in a private
-/// temporary directory; returns the PNG bytes.
+/// The kit's gnuplot runner (io/gnuplot.hpp), its PlotError as the CLI's one-line InputError.
 std::string gnuplot_png(const std::string& script, const std::vector<std::pair<std::string, std::string>>& files) {
-  std::string tmpl = (fs::temp_directory_path() / "sliverkit-sigma0-XXXXXX").string();
-  if (!mkdtemp(tmpl.data())) throw InputError("cannot create a temporary directory for gnuplot");
-  struct Cleanup {
-    fs::path p;
-    ~Cleanup() {
-      std::error_code ec;
-      fs::remove_all(p, ec);
-    }
-  } cleanup{tmpl};
-  for (const auto& [name, content] : files) std::ofstream(fs::path(tmpl) / name) << content;
-  std::ofstream(fs::path(tmpl) / "plot.gp") << script;
-  const std::string cmd = "cd " + shell_quote(tmpl) + " && gnuplot plot.gp >log 2>&1";
-  const int status = std::system(cmd.c_str());
-  const fs::path png = fs::path(tmpl) / "plot.png";
-  if (status != 0 || !fs::exists(png)) {
-    std::ifstream l(fs::path(tmpl) / "log");
-    std::string first;
-    std::getline(l, first);
-    throw InputError("gnuplot failed" + (first.empty() ? std::string() : ": " + first));
+  try {
+    return io::gnuplot_png(script, files);
+  } catch (const io::PlotError& e) {
+    throw InputError(e.what());
   }
-  std::ifstream in(png, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
-bool have_gnuplot() { return std::system("command -v gnuplot >/dev/null 2>&1") == 0; }
+std::string gp_string(const std::string& s) { return io::gnuplot_string(s); }
+bool have_gnuplot() { return io::have_gnuplot(); }
 
 // ---------------------------------------------------------------- statistics from the CSV
 
 struct CellKey {
   std::string rho0, omega0, n, generator, order, criterion;
-  auto tie() const { return std::tie(rho0, omega0, n, generator, order, criterion); }
+  /// Numeric columns by value (so n = 25 sorts before n = 100), the others by text.
+  auto tie() const {
+    return std::make_tuple(std::strtod(rho0.c_str(), nullptr), std::strtod(omega0.c_str(), nullptr),
+                           std::strtod(n.c_str(), nullptr), generator, order, criterion);
+  }
   bool operator<(const CellKey& o) const { return tie() < o.tie(); }
 };
 
