@@ -4,6 +4,7 @@
 // before/after statistics.
 #include "cli/command.hpp"
 #include "cli/exude_pipeline.hpp"
+#include "cli/point_source.hpp"
 #include "exudation/exude.hpp"
 #include "io/mesh_writer.hpp"
 #include "io/parse_number.hpp"
@@ -79,33 +80,10 @@ nlohmann::json run_exudation(const ExudeCliOptions& o) {
   }
   json r;
   const auto t_total = std::chrono::steady_clock::now();
-  std::vector<geometry::Vec3<double>> pts;
-  if (!o.points.empty()) {
-    try {
-      pts = io::read_points(o.points);
-    } catch (const io::PointFileError& e) {
-      throw InputError(e.what());
-    }
-    r["input"] = o.points;
-  } else {
-    if (o.n < 4) throw InputError("give --points FILE or --n N (N >= 4) with --rho0 R --seed S");
-    if (!(o.rho0 >= std::sqrt(6.0) / 4)) throw InputError("--rho0 must be at least sqrt(6)/4 ~ 0.6124");
-    pointsets::GeneratorOptions g;
-    try {
-      g.generator = pointsets::parse_generator(o.generator);
-    } catch (const std::invalid_argument& e) {
-      throw InputError(e.what());
-    }
-    g.n = o.n;
-    g.seed = o.seed;
-    triangulation::RefinementOptions ro;
-    ro.rho0 = o.rho0;
-    const auto t0 = std::chrono::steady_clock::now();
-    const auto ref = triangulation::refine_to_ratio(pointsets::generate_points(g), ro);
-    pts = ref.points;
-    r["refinement"] = {{"n_initial", o.n}, {"rho0", o.rho0}, {"reached", ref.reached},
-                       {"max_radius_edge", ref.max_ratio}, {"seconds", since(t0)}};
-  }
+  if (o.points.empty() && !(o.rho0 >= std::sqrt(6.0) / 4))
+    throw InputError("--rho0 must be at least sqrt(6)/4 ~ 0.6124");
+  const std::vector<geometry::Vec3<double>> pts =
+      load_points(PointSource{o.points, o.n, o.rho0, o.seed, o.generator}, r);
   triangulation::PeriodicMesh del;
   auto t0 = std::chrono::steady_clock::now();
   try {

@@ -7,6 +7,7 @@
 // verified exactly, as `sliverkit exude` would apply it.  The double sweep runs beside it and
 // its proposal is compared.  --plot draws the skyline as the theory paper's Fig. 12.
 #include "cli/command.hpp"
+#include "cli/point_source.hpp"
 #include "io/gnuplot.hpp"
 #include "exudation/mesh.hpp"
 #include "exudation/pump.hpp"
@@ -163,34 +164,8 @@ nlohmann::json pump_report(const PumpOptions& o) {
   if (!o.plot.empty() && (o.plot.size() < 5 || o.plot.compare(o.plot.size() - 4, 4, ".png") != 0))
     throw InputError("--plot: the file name must end in .png, got '" + o.plot + "'");
   nlohmann::json r;
-  std::vector<geometry::Vec3<double>> pts;
-  if (!o.points.empty()) {
-    try {
-      pts = io::read_points(o.points);
-    } catch (const io::PointFileError& e) {
-      throw InputError(e.what());
-    }
-    r["input"] = o.points;
-  } else {
-    if (o.n < 4) throw InputError("give --points FILE or --n N (N >= 4) with --rho0 R --seed S");
-    if (o.rho0 != 0 && !(o.rho0 >= std::sqrt(6.0) / 4))
-      throw InputError("--rho0 must be 0 (no refinement) or at least sqrt(6)/4 ~ 0.6124");
-    pointsets::GeneratorOptions g;
-    try {
-      g.generator = pointsets::parse_generator(o.generator);
-    } catch (const std::invalid_argument& e) {
-      throw InputError(e.what());
-    }
-    g.n = o.n;
-    g.seed = o.seed;
-    pts = pointsets::generate_points(g);
-    if (o.rho0 > 0) {
-      triangulation::RefinementOptions ro;
-      ro.rho0 = o.rho0;
-      pts = triangulation::refine_to_ratio(pts, ro).points;
-    }
-    r["input"] = {{"n", o.n}, {"rho0", o.rho0}, {"seed", o.seed}, {"generator", o.generator}};
-  }
+  const std::vector<geometry::Vec3<double>> pts =
+      load_points(PointSource{o.points, static_cast<size_t>(o.n), o.rho0, o.seed, o.generator}, r);
   if (o.vertex >= static_cast<long>(pts.size()))
     throw InputError("--vertex " + std::to_string(o.vertex) + " is out of range: the point set has " +
                      std::to_string(pts.size()) + " vertices (0.." + std::to_string(pts.size() - 1) + ")");

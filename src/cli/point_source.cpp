@@ -1,0 +1,53 @@
+// SPDX-License-Identifier: MIT
+#include "cli/point_source.hpp"
+
+#include "cli/command.hpp"
+#include "io/point_file.hpp"
+#include "pointsets/generators.hpp"
+#include "triangulation/periodic_triangulation.hpp"
+#include "triangulation/refine.hpp"
+
+#include <chrono>
+#include <cmath>
+
+namespace sliverkit::cli {
+
+std::vector<geometry::Vec3<double>> load_points(const PointSource& s, nlohmann::json& record) {
+  if (!s.file.empty()) {
+    try {
+      record["input"] = s.file;
+      return io::read_points(s.file);
+    } catch (const io::PointFileError& e) {
+      throw InputError(e.what());
+    }
+  }
+  if (s.n < 4) throw InputError("give --points FILE or --n N (N >= 4) with --rho0 R --seed S");
+  if (s.rho0 != 0 && !(s.rho0 >= std::sqrt(6.0) / 4))
+    throw InputError("--rho0 must be 0 (no refinement) or at least sqrt(6)/4 ~ 0.6124");
+  pointsets::GeneratorOptions g;
+  try {
+    g.generator = pointsets::parse_generator(s.generator);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(e.what());
+  }
+  g.n = s.n;
+  g.seed = s.seed;
+  record["input"] = {{"n", s.n}, {"rho0", s.rho0}, {"seed", s.seed}, {"generator", s.generator}};
+  auto points = pointsets::generate_points(g);
+  if (s.rho0 == 0) return points;
+  triangulation::RefinementOptions ro;
+  ro.rho0 = s.rho0;
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    const auto ref = triangulation::refine_to_ratio(points, ro);
+    record["refinement"] = {
+        {"n_initial", s.n},          {"rho0", s.rho0}, {"reached", ref.reached},
+        {"max_radius_edge", ref.max_ratio},
+        {"seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()}};
+    return ref.points;
+  } catch (const triangulation::TriangulationError& e) {
+    throw InputError(e.what());
+  }
+}
+
+}  // namespace sliverkit::cli
