@@ -47,29 +47,22 @@ file(GLOB SLIVERKIT_LIB_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_SOURCE_DIR}/src/claims/*.cpp
      ${CMAKE_SOURCE_DIR}/src/pointsets/*.cpp
      ${CMAKE_SOURCE_DIR}/src/exudation/*.cpp
+     ${CMAKE_SOURCE_DIR}/src/triangulation/*.cpp
      ${CMAKE_SOURCE_DIR}/src/io/*.cpp)
 add_library(sliverkit_core STATIC ${SLIVERKIT_LIB_SOURCES})
 target_include_directories(sliverkit_core PUBLIC ${CMAKE_SOURCE_DIR}/src
                            ${GMP_INCLUDE_DIR} ${MPFR_INCLUDE_DIR})
+# CGAL's heavy headers stay in few translation units (src/triangulation/periodic_triangulation.cpp,
+# the test oracles, experiments/bench_cgal_exude.cpp); linking CGAL costs nothing elsewhere.
 target_link_libraries(sliverkit_core PUBLIC ${MPFR_LIBRARY} ${GMPXX_LIBRARY} ${GMP_LIBRARY}
-                      nlohmann_json::nlohmann_json Boost::boost)
+                      nlohmann_json::nlohmann_json Boost::boost CGAL::CGAL)
 target_include_directories(sliverkit_core PUBLIC ${SLIVERKIT_GENERATED_DIR})
 add_dependencies(sliverkit_core sliverkit_revision)
-
-# ---- CGAL-backed parts (kept in few translation units: heavy headers) ----
-file(GLOB SLIVERKIT_CGAL_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/triangulation/*.cpp)
-if(SLIVERKIT_CGAL_SOURCES)
-  add_library(sliverkit_cgal STATIC ${SLIVERKIT_CGAL_SOURCES})
-  target_link_libraries(sliverkit_cgal PUBLIC sliverkit_core CGAL::CGAL)
-endif()
 
 # ---- the command: every src/cli/cmd_*.cpp registers one subcommand ----
 file(GLOB SLIVERKIT_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(sliverkit ${SLIVERKIT_CLI_SOURCES})
 target_link_libraries(sliverkit PRIVATE sliverkit_core CLI11::CLI11)
-if(TARGET sliverkit_cgal)
-  target_link_libraries(sliverkit PRIVATE sliverkit_cgal)
-endif()
 
 # ---- benchmarks (experiments/, never run by the tests) ----
 file(GLOB SLIVERKIT_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/experiments/bench_*.cpp)

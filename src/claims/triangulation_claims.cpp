@@ -23,16 +23,6 @@
 #include <mutex>
 #include <stdexcept>
 
-// Weak references to the CGAL-backed builders of sliverkit_cgal (see the header): resolved in
-// every executable that links them, null elsewhere.  validate.cpp is CGAL-backed as well.
-namespace sliverkit::triangulation {
-PeriodicMesh periodic_delaunay(const std::vector<Vec3<double>>& points) __attribute__((weak));
-PeriodicMesh periodic_regular(const std::vector<Vec3<double>>& points, const std::vector<double>& weights,
-                              std::vector<int>* hidden) __attribute__((weak));
-RefinementResult refine_to_ratio(const std::vector<geometry::Vec3<double>>& initial,
-                                 const RefinementOptions& options) __attribute__((weak));
-std::vector<Exact> nearest_neighbour_distance2(const PeriodicMesh& delaunay) __attribute__((weak));
-}  // namespace sliverkit::triangulation
 
 namespace sliverkit::claims {
 namespace {
@@ -62,11 +52,6 @@ double lo_double(const constants::Interval& x) { return mpfr_get_d(x.lo(), MPFR_
 
 }  // namespace
 
-bool triangulation_backend_available() {
-  return &triangulation::periodic_delaunay != nullptr && &triangulation::periodic_regular != nullptr &&
-         &triangulation::refine_to_ratio != nullptr && &triangulation::nearest_neighbour_distance2 != nullptr;
-}
-
 std::vector<double> random_admissible_weights(const std::vector<Exact>& nn2, const Exact& omega0,
                                               std::uint64_t seed) {
   Rng rng(seed);
@@ -82,8 +67,6 @@ std::vector<double> random_admissible_weights(const std::vector<Exact>& nn2, con
 }
 
 TriangulationStudy build_triangulation_study(const TriangulationStudyOptions& o) {
-  if (!triangulation_backend_available())
-    throw std::runtime_error("triangulation study: the CGAL-backed builders (sliverkit_cgal) are not linked");
   const auto t0 = std::chrono::steady_clock::now();
   TriangulationStudy s;
   s.options = o;
@@ -473,7 +456,6 @@ const RegistryData& registry_data(const Exact& rho0, const Exact& omega0) {
   if (slot) return *slot;
   slot = std::make_unique<RegistryData>();
   RegistryData& d = *slot;
-  if (!triangulation_backend_available()) return d;
   // A few hundred points after refinement (refining to rho0 <= 1 multiplies n by about 15),
   // so a row costs about a second; a rho0 the refinement cannot reach is tried once.
   static std::map<std::string, bool> unreachable;

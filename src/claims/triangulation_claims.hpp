@@ -7,12 +7,7 @@
 // trajectories and decides in exact rationals; the paper's constants come from
 // src/constants in log form.  Registered as rows of `sliverkit claims` (Claims 6-11 and 15,
 // the Sliver Theorem) by append_triangulation_claims().
-//
-// CGAL: sliverkit_core does not link CGAL, so build_triangulation_study() reaches
-// periodic_delaunay / periodic_regular / refine_to_ratio (sliverkit_cgal) through weak
-// references: every executable that links sliverkit_cgal and builds triangulations (the
-// command, the tests) resolves them; one that does not (experiments/bench_claims) sees
-// triangulation_backend_available() == false and the rows report "not_exercised".
+
 #pragma once
 #include "claims/claim_check.hpp"
 #include "exudation/pump.hpp"
@@ -54,9 +49,7 @@ struct TriangulationStudy {
   double seconds = 0;
 };
 
-/// True when the CGAL-backed builders are linked in (see the header comment).
-bool triangulation_backend_available();
-/// Builds everything above; throws std::runtime_error if the backend is not linked.
+/// Builds everything above.
 TriangulationStudy build_triangulation_study(const TriangulationStudyOptions& options);
 /// Random admissible weights: P^2 = u omega0^2 N(p)^2, u uniform in [0, 0.999] (as doubles,
 /// each checked exactly against omega0^2 N(p)^2).

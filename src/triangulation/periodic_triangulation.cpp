@@ -20,6 +20,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <tuple>
 #include <unordered_map>
 
 namespace sliverkit::triangulation {
@@ -165,6 +166,10 @@ void require_one_sheet(T& t) {
 
 const CGAL::Iso_cuboid_3<K> kUnitCube(0, 0, 0, 1, 1, 1);
 
+/// CGAL's bulk insertion with dummy points ("large point set") crashes in remove() on small
+/// sets (seen with ~45-60 points, CGAL 5.5); below this size plain insertion is used.
+bool large_point_set(size_t n) { return n >= 1000; }
+
 }  // namespace
 
 void set_cgal_validity_check(bool check) { cgal_validity_check = check; }
@@ -179,7 +184,7 @@ PeriodicMesh periodic_delaunay(const std::vector<Vec3<double>>& points) {
     index[key_of(points[i].x, points[i].y, points[i].z)] = static_cast<int>(i);
   }
   P3DT3 t(kUnitCube);
-  t.insert(pts.begin(), pts.end(), true);
+  t.insert(pts.begin(), pts.end(), large_point_set(pts.size()));
   require_one_sheet(t);
   if (t.number_of_vertices() != points.size())
     throw TriangulationError("CGAL dropped points (duplicates?)");
@@ -211,7 +216,7 @@ PeriodicMesh periodic_regular(const std::vector<Vec3<double>>& points, const std
     index[key_of(points[i].x, points[i].y, points[i].z)] = static_cast<int>(i);
   }
   P3RT3 t(kUnitCube);
-  t.insert(pts.begin(), pts.end(), true);
+  t.insert(pts.begin(), pts.end(), large_point_set(pts.size()));
   require_one_sheet(t);
   std::vector<char> present(points.size(), 0);
   const auto index_of = [&](P3RT3::Vertex_handle v) {
@@ -327,7 +332,7 @@ RefinementResult refine_to_ratio(const std::vector<Vec3<double>>& initial, const
       pts.emplace_back(initial[i].x, initial[i].y, initial[i].z);
       index[key_of(initial[i].x, initial[i].y, initial[i].z)] = static_cast<int>(i);
     }
-    t.insert(pts.begin(), pts.end(), true);
+    t.insert(pts.begin(), pts.end(), large_point_set(pts.size()));
   }
   const double target2 = opt.rho0 * opt.rho0;
   const Exact target2_exact = Exact(opt.rho0) * Exact(opt.rho0);
@@ -341,10 +346,20 @@ RefinementResult refine_to_ratio(const std::vector<Vec3<double>>& initial, const
     for (auto c = t.cells_begin(); c != t.cells_end(); ++c) {
       ++cells;
       const auto tet = t.periodic_tetrahedron(c);
+      // CGAL may store the same cell under different lattice translates (its internal,
+      // address-dependent order decides): translate it canonically, the vertex with the
+      // smallest coordinates at offset 0, so the doubles computed below (and the inserted
+      // circumcentres) are the same on every run.
+      int canon = 0;
+      for (int i = 1; i < 4; ++i) {
+        const auto& a = tet[i].first;
+        const auto& b = tet[canon].first;
+        if (std::make_tuple(a.x(), a.y(), a.z()) < std::make_tuple(b.x(), b.y(), b.z())) canon = i;
+      }
       std::array<Vec3<double>, 4> v;
       for (int i = 0; i < 4; ++i) {
-        const auto p = t.point(tet[i]);  // point + offset, in double
-        v[i] = {p.x(), p.y(), p.z()};
+        const auto o = tet[i].second - tet[canon].second;
+        v[i] = {tet[i].first.x() + o.x(), tet[i].first.y() + o.y(), tet[i].first.z() + o.z()};
       }
       Vec3<double> centre;
       double r2;

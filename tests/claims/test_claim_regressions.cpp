@@ -14,6 +14,7 @@
 
 #include <cmath>
 #include <map>
+#include <algorithm>
 #include <set>
 
 using namespace sliverkit::claims;
@@ -170,10 +171,12 @@ TEST_CASE("status words of a short seeded run of every claim", "[claims][status]
   }
 }
 
-TEST_CASE("registry: Claims 1-5, 12-14, unique step ids, constants enclose the catalog", "[claims][registry]") {
+TEST_CASE("registry: Claims 1-14 and the Sliver Theorem (15), unique step ids, constants enclose the catalog",
+          "[claims][registry]") {
   std::vector<int> numbers;
   for (const auto& c : claim_checks()) numbers.push_back(c.number);
-  CHECK(numbers == std::vector<int>{1, 2, 3, 4, 5, 12, 13, 14});
+  std::sort(numbers.begin(), numbers.end());
+  CHECK(numbers == std::vector<int>{1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15});
   for (const auto& c : claim_checks()) {
     std::set<std::string> ids;
     for (const auto& s : c.steps) CHECK(ids.insert(s.id).second);

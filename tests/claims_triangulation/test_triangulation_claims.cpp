@@ -93,11 +93,8 @@ TEST_CASE("the tiny study: Ratio Property reached, Weight Property exact", "[cla
   CHECK(s.trajectories.size() == s.delaunay.points.size());
 }
 
-// Also the strong references that link the CGAL-backed builders into this executable (the
-// study reaches them through weak references, see triangulation_claims.hpp).
 TEST_CASE("the tiny study's triangulations are exactly (weighted) Delaunay", "[claims_triangulation]") {
   const auto& s = tiny_study();
-  REQUIRE(triangulation_backend_available());
   CHECK(sliverkit::triangulation::is_delaunay_exact(s.delaunay).ok);
   size_t diff = 0;
   CHECK(sliverkit::triangulation::same_cells(sliverkit::triangulation::periodic_delaunay(s.delaunay.points),
