@@ -4,29 +4,7 @@
 # exactly; the main job (`run --quick`, a small study) writes its report with the keys,
 # validated runs, figures, and the same content twice (timings aside); bad input gives one
 # line on stderr naming the problem, exit code 2, no output file; output is deterministic.  Usage: test_cli.sh /path/to/sliverkit
-set -u
-sk=$(realpath "$1")
-fail=0
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-
-check() {  # check <description> <condition command...>
-  local what=$1; shift
-  if "$@"; then echo "ok   - $what"; else echo "FAIL - $what"; fail=1; fi
-}
-
-expect_error() {  # expect_error <description> <message regex> <args...>
-  local what=$1 pattern=$2; shift 2
-  "$sk" "$@" >"$tmp/out" 2>"$tmp/err"
-  local rc=$?
-  local lines
-  lines=$(wc -l <"$tmp/err")
-  if [ "$rc" -eq 2 ] && [ "$lines" -eq 1 ] && grep -Eq "$pattern" "$tmp/err"; then
-    echo "ok   - $what: $(cat "$tmp/err")"
-  else
-    echo "FAIL - $what (rc=$rc, stderr: $(cat "$tmp/err"))"; fail=1
-  fi
-}
+source "$(dirname "$0")/../support/cli_lib.sh" "$1"
 
 # --help lists the subcommands
 "$sk" --help >"$tmp/help" 2>&1

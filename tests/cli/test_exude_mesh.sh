@@ -4,16 +4,7 @@
 # .vtu / Medit .mesh with per-cell fields, one cell per tetrahedron of the report, the same
 # bytes on a second run; a bad extension is rejected before any work (one line, exit 2, no
 # file).  Usage: test_exude_mesh.sh /path/to/sliverkit
-set -u
-sk=$(realpath "$1")
-fail=0
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-
-check() {  # check <description> <condition command...>
-  local what=$1; shift
-  if "$@"; then echo "ok   - $what"; else echo "FAIL - $what"; fail=1; fi
-}
+source "$(dirname "$0")/../support/cli_lib.sh" "$1"
 
 args=(exude --n 200 --rho0 2 --seed 4 --quiet)
 "$sk" "${args[@]}" --json --mesh "$tmp/a.vtu" >"$tmp/a.json" 2>"$tmp/err"

@@ -5,27 +5,7 @@
 # a highest interval), the same weight `exude --order input --check exact` gives the first
 # vertex, deterministic output, --plot PNG; bad input is one line, exit 2, no output file.
 # Usage: test_pump.sh /path/to/sliverkit
-set -u
-sk=$(realpath "$1")
-fail=0
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-
-check() {  # check <description> <condition command...>
-  local what=$1; shift
-  if "$@"; then echo "ok   - $what"; else echo "FAIL - $what"; fail=1; fi
-}
-
-expect_error() {  # expect_error <description> <message regex> <args...>
-  local what=$1 pattern=$2; shift 2
-  "$sk" "$@" >"$tmp/out" 2>"$tmp/err"
-  local rc=$?
-  if [ "$rc" -eq 2 ] && [ "$(wc -l <"$tmp/err")" -eq 1 ] && grep -Eq -- "$pattern" "$tmp/err" && [ ! -s "$tmp/out" ]; then
-    echo "ok   - $what: $(cat "$tmp/err")"
-  else
-    echo "FAIL - $what (rc=$rc, stderr: $(cat "$tmp/err"))"; fail=1
-  fi
-}
+source "$(dirname "$0")/../support/cli_lib.sh" "$1"
 
 "$sk" points --n 200 --rho0 2 --seed 4 --out "$tmp/p.pts" >/dev/null 2>&1
 check "points wrote p.pts" test -s "$tmp/p.pts"

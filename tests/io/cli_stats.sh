@@ -4,29 +4,7 @@
 # certificate), determinism (same bytes), the same numbers
 # from .pts and .xyz, --plot / --mesh outputs; malformed point files rejected with one line
 # naming file and line, exit 2, and no output file.  Usage: cli_stats.sh /path/to/sliverkit
-set -u
-sk=$(realpath "$1")
-fail=0
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-
-check() {  # check <description> <condition command...>
-  local what=$1; shift
-  if "$@"; then echo "ok   - $what"; else echo "FAIL - $what"; fail=1; fi
-}
-
-expect_error() {  # expect_error <description> <message regex> <args...>
-  local what=$1 pattern=$2; shift 2
-  "$sk" "$@" >"$tmp/out" 2>"$tmp/err"
-  local rc=$?
-  local lines
-  lines=$(wc -l <"$tmp/err")
-  if [ "$rc" -eq 2 ] && [ "$lines" -eq 1 ] && grep -Eq -- "$pattern" "$tmp/err" && [ ! -s "$tmp/out" ]; then
-    echo "ok   - $what: $(cat "$tmp/err")"
-  else
-    echo "FAIL - $what (rc=$rc, stderr: $(cat "$tmp/err"))"; fail=1
-  fi
-}
+source "$(dirname "$0")/../support/cli_lib.sh" "$1"
 
 no_outputs() {  # no file named out.* (nor a temporary) was left in $tmp
   ! ls "$tmp"/out.* >/dev/null 2>&1

@@ -5,27 +5,7 @@
 # lines and the three trailing seconds_* columns are stripped), --report-only regenerates
 # summary.json and report.md from the CSV alone, and bad input is one line, exit 2.
 # Usage: test_sigma0_cli.sh /path/to/sliverkit
-set -u
-sk=$(realpath "$1")
-fail=0
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-
-check() {  # check <description> <condition command...>
-  local what=$1; shift
-  if "$@"; then echo "ok   - $what"; else echo "FAIL - $what"; fail=1; fi
-}
-
-expect_error() {  # expect_error <description> <message regex> <args...>
-  local what=$1 pattern=$2; shift 2
-  "$sk" "$@" >"$tmp/out" 2>"$tmp/err"
-  local rc=$?
-  if [ "$rc" -eq 2 ] && [ "$(wc -l <"$tmp/err")" -eq 1 ] && grep -Eq -- "$pattern" "$tmp/err"; then
-    echo "ok   - $what: $(cat "$tmp/err")"
-  else
-    echo "FAIL - $what (rc=$rc, stderr: $(cat "$tmp/err"))"; fail=1
-  fi
-}
+source "$(dirname "$0")/../support/cli_lib.sh" "$1"
 
 sweep=(sigma0 --rho0 2 --omega0 0.45 --n 80 --order random,worst-first --criterion sigma --seeds 2 --quiet)
 "$sk" "${sweep[@]}" --out "$tmp/a" >"$tmp/a.out" 2>"$tmp/a.err"
