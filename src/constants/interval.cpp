@@ -210,7 +210,12 @@ Interval operator-(const Interval& a) {
   return r;
 }
 
-Interval operator*(const Interval& a, const Interval& b) {
+namespace {
+
+/// The product or quotient of two intervals: min and max over the four end-point
+/// combinations, each rounded outward.
+template <class Op>
+Interval corners(const Interval& a, const Interval& b, Op op, const char* what) {
   const mpfr_prec_t p = pmax(a, b);
   Interval r(p);
   mpfr_t t;
@@ -221,36 +226,25 @@ Interval operator*(const Interval& a, const Interval& b) {
   mpfr_set_inf(r.hi_mut(), -1);
   for (auto x : as)
     for (auto y : bs) {
-      mpfr_mul(t, x, y, MPFR_RNDD);
+      op(t, x, y, MPFR_RNDD);
       set_min(r.lo_mut(), t);
-      mpfr_mul(t, x, y, MPFR_RNDU);
+      op(t, x, y, MPFR_RNDU);
       set_max(r.hi_mut(), t);
     }
   mpfr_clear(t);
-  require_not_nan(r, "*");
+  require_not_nan(r, what);
   return r;
+}
+
+}  // namespace
+
+Interval operator*(const Interval& a, const Interval& b) {
+  return corners(a, b, [](mpfr_ptr t, mpfr_srcptr x, mpfr_srcptr y, mpfr_rnd_t r) { mpfr_mul(t, x, y, r); }, "*");
 }
 
 Interval operator/(const Interval& a, const Interval& b) {
   if (b.contains_zero()) throw std::domain_error("interval /: divisor may be zero");
-  const mpfr_prec_t p = pmax(a, b);
-  Interval r(p);
-  mpfr_t t;
-  mpfr_init2(t, p);
-  mpfr_srcptr as[2] = {a.lo(), a.hi()};
-  mpfr_srcptr bs[2] = {b.lo(), b.hi()};
-  mpfr_set_inf(r.lo_mut(), 1);
-  mpfr_set_inf(r.hi_mut(), -1);
-  for (auto x : as)
-    for (auto y : bs) {
-      mpfr_div(t, x, y, MPFR_RNDD);
-      set_min(r.lo_mut(), t);
-      mpfr_div(t, x, y, MPFR_RNDU);
-      set_max(r.hi_mut(), t);
-    }
-  mpfr_clear(t);
-  require_not_nan(r, "/");
-  return r;
+  return corners(a, b, [](mpfr_ptr t, mpfr_srcptr x, mpfr_srcptr y, mpfr_rnd_t r) { mpfr_div(t, x, y, r); }, "/");
 }
 
 Interval operator*(long k, const Interval& a) { return Interval::from_long(k, a.prec()) * a; }
