@@ -173,6 +173,17 @@ std::string format_ratio(double l) {
 
 namespace {
 
+/// N(p_i)^2 among the first n points of the configuration (-1 if there is no other point).
+Exact nearest_distance2(const Configuration& cf, int i, int n) {
+  Exact n2 = -1;
+  for (int j = 0; j < n; ++j)
+    if (j != i) {
+      const Exact d2 = geometry::squared_distance(cf.points[i].point, cf.points[j].point);
+      if (n2 < 0 || d2 < n2) n2 = d2;
+    }
+  return n2;
+}
+
 std::vector<double> encode(const Configuration& cf, const SearchLayout& lay, const Exact& omega0) {
   std::vector<double> x;
   for (int i = 0; i < lay.n_points; ++i) {
@@ -181,12 +192,7 @@ std::vector<double> encode(const Configuration& cf, const SearchLayout& lay, con
   }
   if (lay.weighted) {
     for (int i = 0; i < lay.n_points; ++i) {
-      Exact n2 = -1;
-      for (int j = 0; j < lay.n_points; ++j)
-        if (j != i) {
-          const Exact d2 = geometry::squared_distance(cf.points[i].point, cf.points[j].point);
-          if (n2 < 0 || d2 < n2) n2 = d2;
-        }
+      const Exact n2 = nearest_distance2(cf, i, lay.n_points);
       const Exact cap = omega0 * omega0 * n2;
       x.push_back(sgn(cap) > 0 ? Exact(cf.points[i].weight / cap).get_d() : 0.0);
     }
@@ -201,12 +207,7 @@ Configuration decode(const std::vector<double>& x, const SearchLayout& lay, cons
     cf.points[i].point = {Exact(x[3 * i]), Exact(x[3 * i + 1]), Exact(x[3 * i + 2])};
   if (lay.weighted) {
     for (int i = 0; i < lay.n_points; ++i) {
-      Exact n2 = -1;
-      for (int j = 0; j < lay.n_points; ++j)
-        if (j != i) {
-          const Exact d2 = geometry::squared_distance(cf.points[i].point, cf.points[j].point);
-          if (n2 < 0 || d2 < n2) n2 = d2;
-        }
+      const Exact n2 = nearest_distance2(cf, i, lay.n_points);
       const double f = std::min(1.0, std::max(0.0, x[3 * lay.n_points + i]));
       cf.points[i].weight = Exact(f) * omega0 * omega0 * n2;
     }
