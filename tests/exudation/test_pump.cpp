@@ -63,6 +63,18 @@ std::set<CellKey> star_of(const triangulation::PeriodicMesh& m, int p) {
   return out;
 }
 
+/// The exact end-of-run validation: the maintained mesh is regular, equals CGAL's regular
+/// triangulation rebuilt from the final weights, and the Weight Property holds exactly.
+void require_valid_exudation(const Mesh& mesh, const std::vector<geometry::Vec3<double>>& pts,
+                             const triangulation::PeriodicMesh& del, const std::vector<double>& weights) {
+  const auto snap = mesh.snapshot();
+  const auto v = triangulation::is_regular_exact(snap);
+  INFO(v.first_problem);
+  REQUIRE(v.ok);
+  REQUIRE(triangulation::same_cells(snap, triangulation::periodic_regular(pts, weights)));
+  REQUIRE(triangulation::check_weight_property(del, weights, 0.45).ok);
+}
+
 }  // namespace
 
 TEST_CASE("the sweep's star equals CGAL's regular triangulation rebuilt at a weight inside each interval",
@@ -153,12 +165,7 @@ TEST_CASE("exudation: exact regularity, Weight Property, reproducibility", "[exu
     REQUIRE(ra.weights == rb.weights);  // bit for bit
     CHECK(ra.counters.exact_invariant_violations == 0);
     CHECK(ra.changed > 0);
-    const auto snap = a.snapshot();
-    const auto v = triangulation::is_regular_exact(snap);
-    INFO(v.first_problem);
-    REQUIRE(v.ok);
-    REQUIRE(triangulation::same_cells(snap, triangulation::periodic_regular(pts, ra.weights)));
-    REQUIRE(triangulation::check_weight_property(del, ra.weights, 0.45).ok);
+    require_valid_exudation(a, pts, del, ra.weights);
   }
 }
 
@@ -244,10 +251,7 @@ TEST_CASE("repeated passes (beyond the papers) re-pump upward and stay exactly r
   REQUIRE(r5.changed_per_pass.size() == static_cast<size_t>(r5.passes_run));
   CHECK(r5.changed_per_pass[0] == r1.changed);
   for (size_t v = 0; v < pts.size(); ++v) CHECK(r5.weights[v] >= r1.weights[v]);  // upward only
-  const auto snap = more.snapshot();
-  REQUIRE(triangulation::is_regular_exact(snap).ok);
-  REQUIRE(triangulation::same_cells(snap, triangulation::periodic_regular(pts, r5.weights)));
-  REQUIRE(triangulation::check_weight_property(del, r5.weights, 0.45).ok);
+  require_valid_exudation(more, pts, del, r5.weights);
   CHECK(r5.counters.mismatches() == 0);
   CHECK(r5.counters.exact_invariant_violations == 0);
 }
@@ -262,10 +266,7 @@ TEST_CASE("worst-cell order (beyond the papers, CGAL's strategy) stays exactly r
   Mesh m(del);
   const auto r = exude(m, nn2, o);
   CHECK(r.changed > 0);
-  const auto snap = m.snapshot();
-  REQUIRE(triangulation::is_regular_exact(snap).ok);
-  REQUIRE(triangulation::same_cells(snap, triangulation::periodic_regular(pts, r.weights)));
-  REQUIRE(triangulation::check_weight_property(del, r.weights, 0.45).ok);
+  require_valid_exudation(m, pts, del, r.weights);
   CHECK(r.counters.exact_invariant_violations == 0);
 }
 
