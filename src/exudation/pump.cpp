@@ -484,9 +484,4 @@ double cell_score(const Mesh& mesh, int cell, Criterion criterion) {
   return score_of(v, criterion, &flat);
 }
 
-double sigma_of(const std::array<geometry::Vec3<Exact>, 4>& t) {
-  auto q = quality::tetra_quality(t);
-  return q ? q->sigma.to_double() : 0.0;
-}
-
 }  // namespace sliverkit::exudation

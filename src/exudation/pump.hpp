@@ -104,8 +104,4 @@ std::vector<int> absorbed_cells(const PumpTrajectory<FT>& tr, int steps) {
 /// The criterion's score of a live cell of the mesh, in double (for schedules).
 double cell_score(const Mesh& mesh, int cell, Criterion criterion);
 
-/// The score of a cell in double and exactly (for reports): sigma, true min dihedral in
-/// degrees, folded min dihedral in degrees.
-double sigma_of(const std::array<geometry::Vec3<Exact>, 4>& t);
-
 }  // namespace sliverkit::exudation
