@@ -48,11 +48,13 @@ file(GLOB SLIVERKIT_LIB_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_SOURCE_DIR}/src/pointsets/*.cpp
      ${CMAKE_SOURCE_DIR}/src/exudation/*.cpp
      ${CMAKE_SOURCE_DIR}/src/triangulation/*.cpp
+     ${CMAKE_SOURCE_DIR}/src/bounded/*.cpp
      ${CMAKE_SOURCE_DIR}/src/io/*.cpp)
 add_library(sliverkit_core STATIC ${SLIVERKIT_LIB_SOURCES})
 target_include_directories(sliverkit_core PUBLIC ${CMAKE_SOURCE_DIR}/src
                            ${GMP_INCLUDE_DIR} ${MPFR_INCLUDE_DIR})
 # CGAL's heavy headers stay in few translation units (src/triangulation/periodic_triangulation.cpp,
+# src/bounded/surface.cpp (readers, Polygon_mesh_processing), src/bounded/delaunay.cpp,
 # the test oracles, experiments/bench_cgal_exude.cpp); linking CGAL costs nothing elsewhere.
 target_link_libraries(sliverkit_core PUBLIC ${MPFR_LIBRARY} ${GMPXX_LIBRARY} ${GMP_LIBRARY}
                       nlohmann_json::nlohmann_json Boost::boost CGAL::CGAL)
@@ -63,6 +65,14 @@ add_dependencies(sliverkit_core sliverkit_revision)
 file(GLOB SLIVERKIT_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(sliverkit ${SLIVERKIT_CLI_SOURCES})
 target_link_libraries(sliverkit PRIVATE sliverkit_core CLI11::CLI11)
+# MPI (optional): `sliverkit sigma0` shards its runs across ranks; <mpi.h> only in src/cli/sigma0_mpi.cpp.
+find_package(MPI COMPONENTS CXX)
+if(MPI_CXX_FOUND)
+  target_link_libraries(sliverkit PRIVATE MPI::MPI_CXX)
+  set_source_files_properties(${CMAKE_SOURCE_DIR}/src/cli/sigma0_mpi.cpp PROPERTIES COMPILE_DEFINITIONS SLIVERKIT_HAVE_MPI=1)
+else()
+  message(STATUS "MPI not found: sliverkit sigma0 runs single-process (local jobs only); the MPI test is skipped")
+endif()
 
 # ---- benchmarks (experiments/, never run by the tests) ----
 file(GLOB SLIVERKIT_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/experiments/bench_*.cpp)
@@ -71,6 +81,10 @@ foreach(src ${SLIVERKIT_BENCH_SOURCES})
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE sliverkit_core CGAL::CGAL)
 endforeach()
+
+# ---- data sets (experiments/make_datasets.cpp, experiments/DATASETS.md; CGAL only) ----
+add_executable(make_datasets ${CMAKE_SOURCE_DIR}/experiments/make_datasets.cpp)
+target_link_libraries(make_datasets PRIVATE CGAL::CGAL)
 
 # ---- tests ----
 enable_testing()

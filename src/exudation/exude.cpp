@@ -94,7 +94,9 @@ ExudeResult exude(Mesh& mesh, const std::vector<Exact>& nn2, const ExudeOptions&
   // One pump of vertex p from its current weight; returns the new star's cells if the
   // weight changed, nothing otherwise.
   const auto pump_one = [&](int p) -> std::vector<int> {
-    const Exact t_max_exact = w0 * nn2[p];
+    Exact t_max_exact = w0 * nn2[p];
+    if (o.weight_cap && (*o.weight_cap)[p] < t_max_exact)
+      t_max_exact = sgn((*o.weight_cap)[p]) > 0 ? (*o.weight_cap)[p] : Exact(0);
     const double t_max_double = io::nearest_double(t_max_exact);
     int steps = 0;
     const double current = mesh.weight(p);
@@ -172,7 +174,7 @@ ExudeResult exude(Mesh& mesh, const std::vector<Exact>& nn2, const ExudeOptions&
         ++r.counters.limit;
         if (wd && Exact(*wd) > t_max_exact) {
           ++r.counters.limit_mismatches;
-          log(p, "limit", "double weight above omega0^2 N(p)^2 = " + t_max_exact.get_str());
+          log(p, "limit", "double weight above the limit min(omega0^2 N(p)^2, cap) = " + t_max_exact.get_str());
         }
       }
       if (Exact(weight) > t_max_exact) throw std::logic_error("exude: exact weight above the limit");

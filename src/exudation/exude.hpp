@@ -43,6 +43,10 @@ struct ExudeOptions {
   /// current weight (as CGAL's exuder does), worst first by the current mesh, and stops early
   /// when a pass changes no weight.
   int passes = 1;
+  /// Bounded domains (experimental paper, Section 3): a per-vertex cap on the weight from the
+  /// protecting equator spheres (bounded/boundary_limits); the weight limit of p becomes
+  /// min(omega0^2 N(p)^2, (*weight_cap)[p]).  Null: no cap (the periodic case).
+  const std::vector<Exact>* weight_cap = nullptr;
   std::function<void(size_t done, size_t total)> progress;  ///< called now and then
   /// Test hook: corrupts the double path's critical weights (to show the mismatch counter
   /// fires).  Never set by the command line.
@@ -55,7 +59,7 @@ struct DecisionCounters {
   size_t invariant_checks = 0, invariant_violations = 0;  ///< non-decreasing popped keys (double)
   size_t argmax = 0, argmax_mismatches = 0;          ///< the skyline's highest interval
   size_t inside = 0, inside_mismatches = 0;          ///< proposed weight strictly inside the exact interval
-  size_t limit = 0, limit_mismatches = 0;            ///< weight <= omega0^2 N(p)^2, exactly
+  size_t limit = 0, limit_mismatches = 0;            ///< weight <= the limit (omega0^2 N(p)^2, cap), exactly
   size_t exact_invariant_violations = 0;             ///< must stay 0: the mathematics
   size_t total() const { return pops + invariant_checks + argmax + inside + limit; }
   size_t mismatches() const {

@@ -68,7 +68,7 @@ PeriodicMesh Mesh::snapshot() const {
       out.cells.push_back(mesh_.cells[c]);
     }
   for (auto& c : out.cells)
-    for (int& n : c.neighbor) n = renumber[n];
+    for (int& n : c.neighbor) n = n == kWall ? kWall : renumber[n];
   return out;
 }
 

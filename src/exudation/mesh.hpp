@@ -10,6 +10,7 @@
 
 namespace sliverkit::exudation {
 
+using triangulation::kWall;
 using triangulation::Offset;
 using triangulation::PeriodicCell;
 using triangulation::PeriodicMesh;

@@ -128,6 +128,7 @@ class Sweep {
       for (int i = 0; i < 4; ++i) {
         if (i == ip) continue;
         const int n = mesh_.cell(s).neighbor[i];
+        if (n == kWall) continue;  // a boundary facet through p (bounded domains)
         if (seen.insert(n).second) stack.push_back({n, mesh_.neighbour_shift(s, ds, i, n)});
       }
     }
@@ -138,7 +139,7 @@ class Sweep {
       for (int i = 0; i < 4; ++i) cone[i] = mesh_.ref(s, i, ds);
       if (!(cone[ip].o == Offset{0, 0, 0})) throw std::logic_error("pump: p is not at offset 0 in its star");
       const int outer = mesh_.cell(s).neighbor[ip];
-      add_boundary(cone, ip, outer, mesh_.neighbour_shift(s, ds, ip, outer));
+      add_boundary(cone, ip, outer, outer == kWall ? Offset{0, 0, 0} : mesh_.neighbour_shift(s, ds, ip, outer));
     }
   }
 
@@ -180,7 +181,7 @@ class Sweep {
       }
       cone[k] = Ref{p_, {0, 0, 0}};
       const int outer = mesh_.cell(e.cell).neighbor[k];
-      add_boundary(cone, k, outer, mesh_.neighbour_shift(e.cell, dc, k, outer));
+      add_boundary(cone, k, outer, outer == kWall ? Offset{0, 0, 0} : mesh_.neighbour_shift(e.cell, dc, k, outer));
     }
     return {e.cell, e.key};
   }
@@ -260,7 +261,9 @@ class Sweep {
     const FT sc = combinatorial_ ? FT(0) : score(cone);
     if (!combinatorial_) heights_.insert(sc);
     boundary_[facet_key(cone, apex)] = {cone, apex, outer, outer_shift, sc, now_};
-    if (in_c_.count(outer) || frontier_shift_.count(outer)) return;
+    // A wall (a protected boundary triangle of a bounded domain) is never crossed: nothing
+    // lies behind it in the triangulated domain.
+    if (outer == kWall || in_c_.count(outer) || frontier_shift_.count(outer)) return;
     frontier_shift_[outer] = outer_shift;
     if (!combinatorial_) frontier_.push({critical_weight(outer, outer_shift), outer});
   }
@@ -423,6 +426,14 @@ std::vector<int> apply_pump(Mesh& mesh, int p, const std::vector<int>& absorbed,
       c.vertex[i] = f.cone[i].v;
       c.offset[i] = f.cone[i].o;
     }
+    if (f.outer == kWall) {  // the cone's base is a boundary triangle
+      c.neighbor[f.apex] = kWall;
+      c.opposite_vertex[f.apex] = -1;
+      c.opposite_offset[f.apex] = {0, 0, 0};
+      created.push_back(c);
+      links.push_back({kWall, -1, {0, 0, 0}});
+      continue;
+    }
     // Across the facet opposite p: the outer cell, whose vertex off the facet is found by
     // translating it into p's frame.
     const PeriodicCell& o = mesh.cell(f.outer);
@@ -438,6 +449,18 @@ std::vector<int> apply_pump(Mesh& mesh, int p, const std::vector<int>& absorbed,
     links.push_back({f.outer, k, sub({0, 0, 0}, f.outer_shift)});
     created.push_back(c);
   }
+  // Walls through p (boundary triangles at a boundary vertex of a bounded domain) stay walls
+  // of the new star; only bounded meshes have walls, and their offsets are all 0.
+  std::set<std::array<Ref, 3>> walls;
+  for (int r : sweep.replaced_cells())
+    for (int i = 0; i < 4; ++i)
+      if (mesh.cell(r).neighbor[i] == kWall) {
+        std::array<Ref, 3> key;
+        for (int j = 0, m = 0; j < 4; ++j)
+          if (j != i) key[m++] = {mesh.cell(r).vertex[j], mesh.cell(r).offset[j]};
+        std::sort(key.begin(), key.end());
+        walls.insert(key);
+      }
   const std::vector<int> ids = mesh.replace(sweep.replaced_cells(), created);
   // Neighbours among the cone cells: facets through p, matched by their sorted vertex refs.
   std::map<std::array<Ref, 3>, std::pair<int, int>> open;
@@ -465,8 +488,15 @@ std::vector<int> apply_pump(Mesh& mesh, int p, const std::vector<int>& absorbed,
       d.opposite_offset[oi] = c.offset[i];
     }
   }
-  if (!open.empty()) throw std::logic_error("apply_pump: the new star is not closed");
+  for (const auto& [key, side] : open) {
+    if (!walls.count(key)) throw std::logic_error("apply_pump: the new star is not closed");
+    PeriodicCell& c = mesh.mutable_cell(side.first);
+    c.neighbor[side.second] = kWall;
+    c.opposite_vertex[side.second] = -1;
+    c.opposite_offset[side.second] = {0, 0, 0};
+  }
   for (size_t n = 0; n < links.size(); ++n) {
+    if (links[n].outer == kWall) continue;
     PeriodicCell& o = mesh.mutable_cell(links[n].outer);
     o.neighbor[links[n].k] = ids[n];
     o.opposite_vertex[links[n].k] = p;

@@ -70,7 +70,8 @@ std::string medit(const PeriodicMesh& mesh, const std::vector<quality::CellMeasu
   return s;
 }
 
-std::string vtu(const PeriodicMesh& mesh, const std::vector<quality::CellMeasures>& cells) {
+std::string vtu(const PeriodicMesh& mesh, const std::vector<quality::CellMeasures>& cells,
+                const std::vector<CellField>& extra) {
   const Unwrapped u = unwrap(mesh);
   std::string s =
       "<?xml version=\"1.0\"?>\n"
@@ -110,7 +111,13 @@ std::string vtu(const PeriodicMesh& mesh, const std::vector<quality::CellMeasure
   field("radius_edge", [](const quality::CellMeasures& c) { return c.radius_edge; });
   s += "        <DataArray type=\"Int32\" Name=\"shape_class\" format=\"ascii\">\n";
   for (const auto& c : cells) s += "          " + std::to_string(static_cast<int>(c.shape)) + '\n';
-  s += "        </DataArray>\n      </CellData>\n      <PointData>\n"
+  s += "        </DataArray>\n";
+  for (const auto& f : extra) {
+    s += "        <DataArray type=\"Int32\" Name=\"" + f.name + "\" format=\"ascii\">\n";
+    for (int v : f.values) s += "          " + std::to_string(v) + '\n';
+    s += "        </DataArray>\n";
+  }
+  s += "      </CellData>\n      <PointData>\n"
        "        <DataArray type=\"Int64\" Name=\"point_index\" format=\"ascii\">\n";
   for (const auto& v : u.vertices) s += "          " + std::to_string(v.first) + '\n';
   s += "        </DataArray>\n      </PointData>\n    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";
@@ -130,10 +137,13 @@ MeshFormat mesh_format_from_path(const std::string& path) {
 }
 
 std::string format_mesh(const PeriodicMesh& mesh, const std::vector<quality::CellMeasures>& cells,
-                        MeshFormat format) {
+                        MeshFormat format, const std::vector<CellField>& extra) {
   if (cells.size() != mesh.cells.size())
     throw std::invalid_argument("format_mesh: one CellMeasures per cell is required");
-  return format == MeshFormat::medit ? medit(mesh, cells) : vtu(mesh, cells);
+  for (const auto& f : extra)
+    if (f.values.size() != mesh.cells.size())
+      throw std::invalid_argument("format_mesh: field " + f.name + " needs one value per cell");
+  return format == MeshFormat::medit ? medit(mesh, cells) : vtu(mesh, cells, extra);
 }
 
 }  // namespace sliverkit::io

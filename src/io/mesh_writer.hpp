@@ -33,8 +33,17 @@ enum class MeshFormat { medit, vtu };
 /// ".mesh" -> medit, ".vtu" -> vtu; throws MeshFormatError otherwise.
 MeshFormat mesh_format_from_path(const std::string& path);
 
-/// `cells` must hold one entry per mesh cell (throws std::invalid_argument otherwise).
+/// An additional integer per-cell field of the .vtu (e.g. the bounded pipeline's sliver and
+/// next-to-boundary flags); ignored by .mesh.
+struct CellField {
+  std::string name;
+  std::vector<int> values;  ///< one per cell
+};
+
+/// `cells` (and every extra field) must hold one entry per mesh cell (throws
+/// std::invalid_argument otherwise).
 std::string format_mesh(const triangulation::PeriodicMesh& mesh,
-                        const std::vector<quality::CellMeasures>& cells, MeshFormat format);
+                        const std::vector<quality::CellMeasures>& cells, MeshFormat format,
+                        const std::vector<CellField>& extra = {});
 
 }  // namespace sliverkit::io

@@ -20,10 +20,14 @@ using geometry::WeightedPoint;
 
 using Offset = std::array<int, 3>;
 
+/// The neighbour index across a wall: a boundary triangle of a bounded domain (the periodic
+/// triangulation has none).  Its opposite vertex is -1.
+inline constexpr int kWall = -1;
+
 struct PeriodicCell {
   std::array<int, 4> vertex;     ///< indices into PeriodicMesh::points
   std::array<Offset, 4> offset;  ///< periodic offsets: vertex i is points[vertex[i]] + offset[i]
-  std::array<int, 4> neighbor;   ///< index of the cell across the facet opposite vertex i
+  std::array<int, 4> neighbor;   ///< index of the cell across the facet opposite vertex i, or kWall
   /// The vertex of neighbor[i] opposite the shared facet, as (index, offset) in *this*
   /// cell's frame: the fifth point of the local regularity test of facet i.
   std::array<int, 4> opposite_vertex;

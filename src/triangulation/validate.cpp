@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <iterator>
+#include <map>
 #include <unordered_map>
 
 namespace sliverkit::triangulation {
@@ -132,7 +133,8 @@ FacetKey facet_key(std::array<Ref, 3> refs, Offset* base) {
 /// facet shared by cell ci (opposite its vertex i) and cell cj (opposite j), with opp the
 /// offset of cj's vertex j in ci's frame.  Returns the number of unmatched facets.
 template <class OnPair>
-size_t pair_facets(const PeriodicMesh& mesh, OnPair on_pair) {
+size_t pair_facets(const PeriodicMesh& mesh, OnPair on_pair,
+                   std::vector<std::pair<int, int>>* unmatched = nullptr) {
   std::unordered_map<FacetKey, std::pair<int, int>, FacetKeyHash> first_side;
   first_side.reserve(mesh.cells.size() * 2 + 16);
   for (size_t ci = 0; ci < mesh.cells.size(); ++ci) {
@@ -162,10 +164,16 @@ size_t pair_facets(const PeriodicMesh& mesh, OnPair on_pair) {
       on_pair(static_cast<int>(ci), i, cj, j, opp);
     }
   }
+  if (unmatched) {
+    for (const auto& [key, side] : first_side) unmatched->push_back(side);
+    std::sort(unmatched->begin(), unmatched->end());
+  }
   return first_side.size();
 }
 
-ValidationReport validate(const PeriodicMesh& mesh) {
+/// Validates a periodic triangulation (walls == nullptr) or a bounded one whose unmatched
+/// facets must be exactly the walls (boundary triangles, outward, all offsets 0).
+ValidationReport validate(const PeriodicMesh& mesh, const std::vector<std::array<int, 3>>* walls = nullptr) {
   ValidationReport r;
   r.cells = mesh.cells.size();
   const IntegerMesh im(mesh);
@@ -188,12 +196,19 @@ ValidationReport validate(const PeriodicMesh& mesh) {
     volume6 += det;
     for (int v : c.vertex) is_vertex[v] = 1;
   }
-  const mpz_class expected = 6 * im.unit_offset * im.unit_offset * im.unit_offset;
+  mpz_class expected = 6 * im.unit_offset * im.unit_offset * im.unit_offset;
+  if (walls) {  // 6 times the volume enclosed by the boundary: sum of det(a, b, c)
+    expected = 0;
+    for (const auto& t : *walls) expected += zdet3(im.point(t[0], {0, 0, 0}), im.point(t[1], {0, 0, 0}), im.point(t[2], {0, 0, 0}));
+  }
   r.volume_is_one = volume6 == expected;
-  if (!r.volume_is_one) note("the cells' volumes do not sum to the volume of the period");
+  if (!r.volume_is_one)
+    note(walls ? "the cells' volumes do not sum to the volume enclosed by the boundary"
+               : "the cells' volumes do not sum to the volume of the period");
   for (char v : is_vertex) r.missing_vertices += v ? 0 : 1;
 
   // Adjacency by facet matching, then the local regularity of each shared facet.
+  std::vector<std::pair<int, int>> open_facets;
   const size_t unmatched = pair_facets(mesh, [&](int ci, int i, int cj, int j, const Offset& opp) {
     const auto& c = mesh.cells[ci];
     const auto& d = mesh.cells[cj];
@@ -219,8 +234,35 @@ ValidationReport validate(const PeriodicMesh& mesh) {
     } else if (s == 0) {
       ++r.cospherical_facets;
     }
-  });
-  if (unmatched > 0) {
+  }, walls ? &open_facets : nullptr);
+  if (walls) {
+    // Every unmatched facet must be a wall, stored as such, and every wall used exactly once.
+    std::map<std::array<int, 3>, int> uses;
+    for (const auto& t : *walls) {
+      std::array<int, 3> k = t;
+      std::sort(k.begin(), k.end());
+      uses[k] = 0;
+    }
+    for (const auto& [ci, i] : open_facets) {
+      const auto& c = mesh.cells[ci];
+      std::array<int, 3> k;
+      bool zero = true;
+      for (int j = 0, n = 0; j < 4; ++j)
+        if (j != i) k[n++] = c.vertex[j], zero = zero && c.offset[j] == Offset{0, 0, 0};
+      std::sort(k.begin(), k.end());
+      auto it = uses.find(k);
+      if (!zero || it == uses.end() || it->second++ > 0 || c.neighbor[i] != kWall) {
+        ++r.adjacency_errors;
+        note("facet " + std::to_string(i) + " of cell " + std::to_string(ci) +
+             " is unmatched but not a boundary triangle (or a boundary triangle met twice)");
+      }
+    }
+    for (const auto& [k, n] : uses)
+      if (n != 1) {
+        ++r.adjacency_errors;
+        note("a boundary triangle is not a facet of exactly one cell");
+      }
+  } else if (unmatched > 0) {
     r.adjacency_errors += unmatched;
     note(std::to_string(unmatched) + " facets are not shared by two cells");
   }
@@ -299,6 +341,15 @@ ValidationReport is_delaunay_exact(const PeriodicMesh& mesh) {
 }
 
 ValidationReport is_regular_exact(const PeriodicMesh& mesh) { return validate(mesh); }
+
+ValidationReport is_regular_exact_bounded(const PeriodicMesh& mesh, const std::vector<std::array<int, 3>>& walls) {
+  ValidationReport r = validate(mesh, &walls);
+  if (r.missing_vertices > 0) {
+    if (r.first_problem.empty()) r.first_problem = std::to_string(r.missing_vertices) + " points are vertices of no cell";
+    r.ok = false;
+  }
+  return r;
+}
 
 std::vector<Exact> nearest_neighbour_distance2(const PeriodicMesh& delaunay) {
   std::vector<Exact> n2(delaunay.points.size(), Exact(-1));

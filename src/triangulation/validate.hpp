@@ -40,6 +40,15 @@ ValidationReport is_delaunay_exact(const PeriodicMesh& mesh);
 /// triangulation; the caller decides whether they are acceptable).
 ValidationReport is_regular_exact(const PeriodicMesh& mesh);
 
+/// Validates a triangulated bounded domain (experimental paper, Section 2; offsets all 0):
+/// the same exact tests, except that the facets matched by one cell only must be exactly the
+/// boundary triangles `walls` (outward), each once and stored as kWall, the volumes must sum
+/// to the volume the walls enclose, and every point must be a vertex.  With every interior
+/// facet locally regular, the cells form the constrained regular triangulation of the domain;
+/// that it is the part of the regular triangulation inside the boundary needs, in addition,
+/// every wall to be a face of the latter (bounded/protection.hpp, certify_conformity).
+ValidationReport is_regular_exact_bounded(const PeriodicMesh& mesh, const std::vector<std::array<int, 3>>& walls);
+
 /// Do two snapshots have the same cells (as sets of vertex copies, up to periodic
 /// translation)?  E.g. an incrementally maintained triangulation against one rebuilt from
 /// scratch.  `differences` (optional) receives the number of cells in one but not the other.

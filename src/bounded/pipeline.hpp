@@ -1,0 +1,98 @@
+// SPDX-License-Identifier: MIT
+// The experimental paper's pipeline on a bounded domain (Sections 2-4): the boundary
+// triangulation B (protected, protection.hpp), its conforming Delaunay triangulation I
+// (tetrahedra outside removed), the Delaunay refinement R by sink insertion, and sliver
+// exudation X with the paper's boundary limits -- on the same pumping engine as the periodic
+// case (exudation/pump.hpp: one pump_vertex; a boundary triangle is a wall, kWall).  Every
+// stage is validated exactly; statistics count tetrahedra next to the boundary (a vertex on
+// it) and interior ones apart, as in the paper's tables.
+#pragma once
+#include "bounded/delaunay.hpp"
+#include "bounded/protection.hpp"
+#include "bounded/surface.hpp"
+#include "exudation/exude.hpp"
+#include "quality/statistics.hpp"
+#include "triangulation/validate.hpp"
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace sliverkit::bounded {
+
+struct PipelineOptions {
+  double ratio = 1.0;      ///< R: refine r/l above this
+  double omega0 = 0.45;    ///< X: weights below omega0^2 N(p)^2
+  exudation::Criterion criterion = exudation::Criterion::zeta;
+  exudation::Order order = exudation::Order::worst_first;
+  exudation::Check check = exudation::Check::cross;
+  std::uint64_t seed = 1;
+  size_t max_splits = 200000;      ///< protection: edge-split cap
+  size_t max_insertions = 2000000; ///< R: sink cap
+  bool keep_cells = false;         ///< keep per-cell measures (mesh files, figures)
+  std::function<void(const std::string&)> progress;
+};
+
+/// A stage's statistics: all cells, and interior / next-to-the-boundary apart.
+struct StageStatistics {
+  quality::Statistics all, interior, boundary;
+};
+
+/// The boundary row B: the triangles' circumradius over shortest edge, exact extremes.
+struct SurfaceRow {
+  size_t vertices = 0, triangles = 0;
+  double ratio_min = 0, ratio_avg = 0, ratio_max = 0;
+};
+
+/// The exact end-of-stage checks.
+struct StageValidation {
+  triangulation::ValidationReport regular;  ///< triangulation of the domain, locally regular
+  ConformityReport conformity;              ///< every boundary triangle a face of Del / Reg
+  bool ok() const { return regular.ok && conformity.ok(); }
+};
+
+/// Boundary limits of X (experimental paper, Section 3), checked exactly for every vertex:
+/// weight <= |x - c|^2 - R^2 for every protecting sphere (non-incident ones for boundary
+/// vertices), and the Weight Property 0 <= P^2 <= omega0^2 N(p)^2.
+struct WeightLimitsReport {
+  size_t vertices = 0, capped_by_boundary = 0;  ///< vertices whose limit is a protecting sphere
+  size_t violations = 0;                        ///< must stay 0
+  size_t weight_property_violations = 0;        ///< must stay 0
+  size_t changed = 0;                           ///< vertices with a positive weight
+};
+
+struct PipelineResult {
+  Surface input, boundary;  ///< as read; after protection (B)
+  ProtectionReport protection;
+  InitialReport initial;
+  RefineReport refine;
+  exudation::ExudeResult exude;
+  BoundedMesh I, R, X;
+  SurfaceRow B;
+  StageStatistics stats_I, stats_R, stats_X;
+  StageValidation valid_I, valid_R, valid_X;
+  WeightLimitsReport limits;
+  double seconds_B = 0, seconds_I = 0, seconds_R = 0, seconds_X = 0, seconds_total = 0;
+  bool ok() const {
+    return valid_I.ok() && valid_R.ok() && valid_X.ok() && limits.violations == 0 &&
+           limits.weight_property_violations == 0 && exude.counters.exact_invariant_violations == 0;
+  }
+};
+
+/// The weight cap of every vertex from the protecting spheres: min over triangles (not
+/// incident to it) of |x - c|^2 - R^2, only below omega0^2 N(p)^2 (else that value).  Exact.
+std::vector<Exact> boundary_weight_caps(const BoundedMesh& mesh, const std::vector<Exact>& nn2, double omega0);
+
+/// Runs B -> I -> R -> X on a checked surface.  Throws SurfaceError when the boundary cannot
+/// be protected (the report says what is left).
+PipelineResult run_pipeline(const Surface& input, const PipelineOptions& options);
+
+/// Statistics of a bounded mesh, interior and next-to-the-boundary apart.
+StageStatistics stage_statistics(const BoundedMesh& m, bool keep_cells);
+
+/// The paper's table (Tables 1-5 layout): rows B, I, R, X, then the distribution tables
+/// int/bd; as markdown and as CSV.
+std::string table_markdown(const PipelineResult& r);
+std::string table_csv(const PipelineResult& r);
+
+}  // namespace sliverkit::bounded

@@ -1,0 +1,294 @@
+// SPDX-License-Identifier: MIT
+#include "bounded/protection.hpp"
+
+#include "geometry/number.hpp"
+#include "geometry/orthosphere.hpp"
+
+#include <CGAL/mpq_class.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <optional>
+#include <set>
+#include <sstream>
+
+namespace sliverkit::bounded {
+namespace {
+
+using geometry::Interval;
+using geometry::Sign;
+using geometry::sign_of;
+
+Vec3<Exact> exact(const Vec3<double>& p) { return {Exact(p.x), Exact(p.y), Exact(p.z)}; }
+
+Interval to_iv(const Exact& q) {
+  const auto [lo, hi] = CGAL::to_interval(q);
+  return Interval(lo, hi);
+}
+
+/// An equator sphere with its interval enclosure (for filtered tests).
+struct FilteredSphere {
+  Sphere<Exact> exact;
+  Interval cx, cy, cz, r2;
+  Vec3<double> centre;
+  double radius;  ///< an upper bound of the radius
+};
+
+FilteredSphere filtered(const Sphere<Exact>& s) {
+  FilteredSphere f{s, to_iv(s.point.x), to_iv(s.point.y), to_iv(s.point.z), to_iv(s.weight), {}, 0};
+  f.centre = {s.point.x.get_d(), s.point.y.get_d(), s.point.z.get_d()};
+  f.radius = std::sqrt(std::max(0.0, f.r2.sup())) * (1 + 1e-12) + 1e-300;
+  return f;
+}
+
+/// Sign of |x - c|^2 - R^2 (weight w of x subtracted too), exactly, interval filter first.
+Sign power_sign(const FilteredSphere& s, const Vec3<double>& x, double w = 0) {
+  const Interval dx = Interval(x.x) - s.cx, dy = Interval(x.y) - s.cy, dz = Interval(x.z) - s.cz;
+  const Interval p = dx * dx + dy * dy + dz * dz - s.r2 - Interval(w);
+  const Sign fs = sign_of(p);
+  if (fs != Sign::uncertain) return fs;
+  const Vec3<Exact> d = exact(x) - s.exact.point;
+  return sign_of(Exact(squared_norm(d) - s.exact.weight - Exact(w)));
+}
+
+bool incident(const Triangle& t, int v) { return t[0] == v || t[1] == v || t[2] == v; }
+
+double spacing(const std::vector<Vec3<double>>& pts) {
+  Vec3<double> lo = pts[0], hi = pts[0];
+  for (const auto& p : pts) {
+    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+  }
+  const double ext = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z, 1e-300});
+  // about 8 points per cell for a surface sample
+  return std::max(ext / 512, ext / std::sqrt(static_cast<double>(pts.size()) / 8));
+}
+
+Box around(const Vec3<double>& c, double r) { return {{c.x - r, c.y - r, c.z - r}, {c.x + r, c.y + r, c.z + r}}; }
+
+}  // namespace
+
+Sphere<Exact> equator_sphere(const std::vector<Vec3<double>>& points, const Triangle& t) {
+  return geometry::circumcircle(exact(points[t[0]]), exact(points[t[1]]), exact(points[t[2]])).value();
+}
+
+EquatorSpheres::EquatorSpheres(const std::vector<Vec3<double>>& points, const std::vector<Triangle>& triangles)
+    : points_(points), triangles_(triangles) {
+  spheres_.reserve(triangles.size());
+  std::vector<double> diam;
+  for (const auto& t : triangles) {
+    spheres_.push_back(equator_sphere(points, t));
+    radius_.push_back(filtered(spheres_.back()).radius);
+    diam.push_back(2 * radius_.back());
+  }
+  if (!diam.empty()) {
+    std::nth_element(diam.begin(), diam.begin() + diam.size() / 2, diam.end());
+    h_ = std::max(diam[diam.size() / 2], 1e-300);
+  }
+  grid_ = std::make_unique<BoxGrid>(h_);
+  for (size_t t = 0; t < spheres_.size(); ++t) {
+    const auto f = filtered(spheres_[t]);
+    grid_->insert(static_cast<int>(t), around(f.centre, f.radius));
+  }
+}
+
+int EquatorSpheres::containing(const Vec3<double>& x, int self) const {
+  int found = -1;
+  grid_->query(Box{x, x}, [&](int t) {
+    if (self >= 0 && incident(triangles_[t], self)) return;
+    if (found >= 0 && t > found) return;
+    if (power_sign(filtered(spheres_[t]), x) != Sign::positive) found = t;
+  });
+  return found;
+}
+
+Exact EquatorSpheres::min_power(const Vec3<double>& x, int self, const Exact& bound) const {
+  Exact best = bound;
+  const double reach = std::sqrt(std::max(0.0, to_iv(bound).sup())) * (1 + 1e-12) + 1e-300;
+  grid_->query(around(x, reach), [&](int t) {
+    if (self >= 0 && incident(triangles_[t], self)) return;
+    const FilteredSphere f = filtered(spheres_[t]);
+    const Interval dx = Interval(x.x) - f.cx, dy = Interval(x.y) - f.cy, dz = Interval(x.z) - f.cz;
+    const Interval p = dx * dx + dy * dy + dz * dz - f.r2;
+    if (p.inf() >= to_iv(best).sup()) return;
+    const Exact e = Exact(squared_norm(exact(x) - f.exact.point) - f.exact.weight);
+    if (e < best) best = e;
+  });
+  return best;
+}
+
+std::vector<std::pair<int, int>> unprotected_triangles(const std::vector<Vec3<double>>& points,
+                                                       const std::vector<Triangle>& triangles) {
+  BoxGrid grid(spacing(points));
+  for (size_t v = 0; v < points.size(); ++v) grid.insert(static_cast<int>(v), Box{points[v], points[v]});
+  std::vector<std::pair<int, int>> out;
+  for (size_t t = 0; t < triangles.size(); ++t) {
+    const FilteredSphere f = filtered(equator_sphere(points, triangles[t]));
+    int worst = -1;
+    grid.query(around(f.centre, f.radius), [&](int q) {
+      if (incident(triangles[t], q) || (worst >= 0 && q > worst)) return;
+      if (power_sign(f, points[q]) != Sign::positive) worst = q;
+    });
+    if (worst >= 0) out.push_back({static_cast<int>(t), worst});
+  }
+  return out;
+}
+
+std::string ProtectionReport::summary() const {
+  std::ostringstream os;
+  os << "protection: " << initial_unprotected << " of " << initial_triangles
+     << " boundary triangles had a vertex in their equator sphere; " << splits << " edge splits in " << rounds
+     << " rounds";
+  if (unprotected == 0) {
+    os << "; every equator sphere is empty";
+  } else {
+    os << "; " << unprotected << " triangles still unprotected (e.g. triangle " << example_triangle << " and vertex "
+       << example_vertex << ")" << (capped ? ", split cap reached: sharp input angles can defeat bisection" : "");
+  }
+  return os.str();
+}
+
+ProtectionReport protect(Surface& s, size_t max_splits) {
+  ProtectionReport r;
+  r.initial_vertices = s.points.size();
+  r.initial_triangles = s.triangles.size();
+  const auto len2 = [&](int a, int b) {
+    const auto d = s.points[a] - s.points[b];
+    return squared_norm(d);
+  };
+  for (;;) {
+    const auto bad = unprotected_triangles(s.points, s.triangles);
+    if (r.rounds == 0) r.initial_unprotected = bad.size();
+    r.unprotected = bad.size();
+    if (bad.empty()) break;
+    r.example_triangle = bad[0].first;
+    r.example_vertex = bad[0].second;
+    if (r.splits >= max_splits) {
+      r.capped = true;
+      break;
+    }
+    ++r.rounds;
+    // Longest edge of each offending triangle; visit by decreasing length.
+    struct Candidate {
+      double length2;
+      int triangle;
+      std::pair<int, int> edge;
+    };
+    std::vector<Candidate> cand;
+    for (const auto& [t, q] : bad) {
+      const auto& tri = s.triangles[t];
+      int best = 0;
+      for (int k = 1; k < 3; ++k)
+        if (len2(tri[k], tri[(k + 1) % 3]) > len2(tri[best], tri[(best + 1) % 3])) best = k;
+      const int a = tri[best], b = tri[(best + 1) % 3];
+      cand.push_back({len2(a, b), t, {std::min(a, b), std::max(a, b)}});
+    }
+    std::sort(cand.begin(), cand.end(), [](const Candidate& x, const Candidate& y) {
+      return x.length2 != y.length2 ? x.length2 > y.length2 : x.triangle < y.triangle;
+    });
+    std::map<std::pair<int, int>, std::vector<int>> edge_faces;
+    for (size_t f = 0; f < s.triangles.size(); ++f)
+      for (int k = 0; k < 3; ++k) {
+        const int a = s.triangles[f][k], b = s.triangles[f][(k + 1) % 3];
+        edge_faces[{std::min(a, b), std::max(a, b)}].push_back(static_cast<int>(f));
+      }
+    std::vector<char> touched(s.triangles.size(), 0);
+    std::map<std::pair<int, int>, int> split_at;  // edge -> new vertex
+    for (const auto& c : cand) {
+      if (r.splits >= max_splits) break;
+      const auto& faces = edge_faces[c.edge];
+      if (std::any_of(faces.begin(), faces.end(), [&](int f) { return touched[f] != 0; })) continue;
+      for (int f : faces) touched[f] = 1;
+      const auto& a = s.points[c.edge.first];
+      const auto& b = s.points[c.edge.second];
+      split_at[c.edge] = static_cast<int>(s.points.size());
+      s.points.push_back({(a.x + b.x) / 2, (a.y + b.y) / 2, (a.z + b.z) / 2});
+      ++r.splits;
+    }
+    std::vector<Triangle> next;
+    next.reserve(s.triangles.size() + 2 * split_at.size());
+    for (const auto& t : s.triangles) {
+      int k = -1, m = -1;
+      for (int i = 0; i < 3; ++i) {
+        const int a = t[i], b = t[(i + 1) % 3];
+        auto it = split_at.find({std::min(a, b), std::max(a, b)});
+        if (it != split_at.end()) k = i, m = it->second;
+      }
+      if (k < 0) {
+        next.push_back(t);
+        continue;
+      }
+      const int a = t[k], b = t[(k + 1) % 3], c = t[(k + 2) % 3];
+      next.push_back({a, m, c});
+      next.push_back({m, b, c});
+    }
+    s.triangles = std::move(next);
+  }
+  if (r.splits > 0) {
+    const bool reoriented = s.reoriented;
+    s = check_surface(std::move(s));
+    s.reoriented = reoriented;
+  }
+  return r;
+}
+
+ConformityReport certify_conformity(const std::vector<Vec3<double>>& points, const std::vector<double>& weights,
+                                    const std::vector<Triangle>& triangles) {
+  ConformityReport r;
+  r.triangles = triangles.size();
+  double wmax = 0;
+  for (double w : weights) wmax = std::max(wmax, w);
+  BoxGrid grid(spacing(points));
+  for (size_t v = 0; v < points.size(); ++v) grid.insert(static_cast<int>(v), Box{points[v], points[v]});
+  const auto wp = [&](int v) { return geometry::WeightedPoint<Exact>{exact(points[v]), Exact(weights[v])}; };
+  for (size_t ti = 0; ti < triangles.size(); ++ti) {
+    const auto& t = triangles[ti];
+    const auto oc = geometry::orthocircle(wp(t[0]), wp(t[1]), wp(t[2]));
+    bool certified = false, at_equator = false;
+    if (oc) {
+      const Vec3<Exact> c0 = oc->point;
+      const Exact r02 = oc->weight;
+      const Vec3<Exact> n = cross(wp(t[1]).point - wp(t[0]).point, wp(t[2]).point - wp(t[0]).point);
+      const Exact n2 = squared_norm(n);
+      const Exact rho2 = r02 > 0 ? r02 : Exact(0);
+      const double rho = std::sqrt(to_iv(rho2).sup());
+      const double reach = (rho * (1 + std::sqrt(2.0)) + std::sqrt(wmax)) * (1 + 1e-9) + 1e-300;
+      std::optional<Exact> lo, hi;  // open bounds on s
+      bool infeasible = false;
+      const Vec3<double> cd{c0.x.get_d(), c0.y.get_d(), c0.z.get_d()};
+      grid.query(around(cd, reach), [&](int q) {
+        if (infeasible || incident(t, q)) return;
+        const Vec3<Exact> d = exact(points[q]) - c0;
+        const Exact p0 = Exact(squared_norm(d) - r02 - Exact(weights[q]));
+        const Exact slope = Exact(2 * dot(n, d));
+        if (sgn(slope) == 0) {
+          if (sgn(p0) <= 0) infeasible = true;
+          return;
+        }
+        const Exact root = Exact(p0 / slope);  // pi(q, s) > 0 iff s < root (slope > 0) or s > root
+        if (sgn(slope) > 0) {
+          if (!hi || root < *hi) hi = root;
+        } else {
+          if (!lo || root > *lo) lo = root;
+        }
+      });
+      if (!infeasible && (!lo || !hi || *lo < *hi)) {
+        const bool zero_ok = (!lo || sgn(*lo) < 0) && (!hi || sgn(*hi) > 0);
+        const Exact s2max = Exact(rho2 / n2);
+        if (zero_ok) certified = at_equator = true;
+        else if (lo && sgn(*lo) >= 0) certified = Exact(*lo * *lo) < s2max;
+        else if (hi && sgn(*hi) <= 0) certified = Exact(*hi * *hi) < s2max;
+      }
+    }
+    if (certified) {
+      ++r.certified;
+      r.at_equator += at_equator ? 1 : 0;
+    } else if (r.first_failure < 0) {
+      r.first_failure = static_cast<int>(ti);
+    }
+  }
+  return r;
+}
+
+}  // namespace sliverkit::bounded

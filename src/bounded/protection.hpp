@@ -1,0 +1,97 @@
+// SPDX-License-Identifier: MIT
+// Protection of the domain boundary (experimental paper, Section 2): every boundary
+// triangle's equator sphere -- its smallest circumscribing sphere, centred in its plane --
+// must be empty of other vertices; then every Delaunay triangulation of the vertices contains
+// the triangle (a conforming Delaunay triangulation).  "Empty" is decided exactly and
+// strictly: a vertex on the sphere counts as offending (it would leave the face to a tie).
+//
+// The same spheres give the boundary limits of sliver exudation (Section 3): an interior
+// vertex's weight never gives it a negative weighted square distance to any protecting
+// sphere, a boundary vertex's likewise for the non-incident boundary triangles.
+#pragma once
+#include "bounded/grid.hpp"
+#include "bounded/surface.hpp"
+#include "geometry/vec3.hpp"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace sliverkit::bounded {
+
+using geometry::Sphere;
+
+/// The equator sphere of triangle t: the circumcircle's centre and squared radius, exact.
+Sphere<Exact> equator_sphere(const std::vector<Vec3<double>>& points, const Triangle& t);
+
+/// The equator spheres of a set of boundary triangles, with a grid for "which spheres are near
+/// this point".
+class EquatorSpheres {
+ public:
+  EquatorSpheres(const std::vector<Vec3<double>>& points, const std::vector<Triangle>& triangles);
+
+  /// A triangle whose equator sphere contains x (strictly inside or on it), or -1.  Triangles
+  /// incident to vertex `self` are skipped (-1: none skipped).  Exact.
+  int containing(const Vec3<double>& x, int self = -1) const;
+
+  /// min(bound, min over triangles not incident to `self` of |x - c|^2 - R^2), exact.  Only
+  /// spheres that can go below `bound` are visited; `bound` must be >= 0.
+  Exact min_power(const Vec3<double>& x, int self, const Exact& bound) const;
+
+  size_t size() const { return spheres_.size(); }
+  const Sphere<Exact>& sphere(int t) const { return spheres_[t]; }
+
+ private:
+  const std::vector<Vec3<double>>& points_;
+  const std::vector<Triangle>& triangles_;
+  std::vector<Sphere<Exact>> spheres_;
+  std::vector<double> radius_;  ///< upper bound of the radius, double
+  double h_ = 1;
+  std::unique_ptr<BoxGrid> grid_;
+};
+
+/// Triangles of s whose equator sphere contains a vertex of `points` (strictly inside or on
+/// it) other than the triangle's own, as (triangle, vertex) pairs, one per offending
+/// triangle (the vertex of smallest index).  Exact.
+std::vector<std::pair<int, int>> unprotected_triangles(const std::vector<Vec3<double>>& points,
+                                                       const std::vector<Triangle>& triangles);
+
+struct ProtectionReport {
+  size_t initial_vertices = 0, initial_triangles = 0;
+  size_t initial_unprotected = 0;
+  size_t splits = 0;       ///< edges split (each adds one vertex and two triangles)
+  size_t rounds = 0;
+  size_t unprotected = 0;  ///< offending triangles left (0 = conforming)
+  int example_triangle = -1, example_vertex = -1;
+  bool capped = false;     ///< stopped by the split cap
+  std::string summary() const;
+};
+
+/// Makes the surface protected by edge bisection.  Procedure, per round: find every offending
+/// triangle (exactly); visit them by decreasing longest edge (ties by index) and mark each
+/// one's longest edge for splitting unless a triangle on either side already has a marked
+/// edge; split every marked edge at its midpoint (the double nearest (a + b) / 2), each of its
+/// two triangles into two.  Rounds repeat until no triangle offends or `max_splits` is
+/// reached.  Sharp input angles (two sheets of the surface meeting at a small angle) can
+/// defeat bisection: the cap stops it and the report says what is left.  The surface is
+/// re-checked (check_surface) after splitting.
+ProtectionReport protect(Surface& s, size_t max_splits);
+
+/// Certifies, exactly, that each boundary triangle is a face of the regular triangulation of
+/// the weighted vertices: a sphere orthogonal to its three weighted vertices with positive
+/// weighted square distance to every other weighted vertex exists.  The spheres orthogonal to
+/// the three form a pencil, centres c0 + s n on the normal line through the orthocircle's
+/// centre c0, and pi(q, s) = pi(q, 0) - 2 s n . (q - c0) is affine in s: the admissible s
+/// form an open interval, intersected here with |s| |n| <= R0 (spheres at most sqrt(2) times
+/// the orthocircle), which bounds the vertices that need testing.  A triangle outside this
+/// certificate may still be a face (a larger sphere may work); it is reported, not hidden.
+struct ConformityReport {
+  size_t triangles = 0, certified = 0;
+  size_t at_equator = 0;  ///< certified by s = 0 (the weighted equator sphere) itself
+  int first_failure = -1;
+  bool ok() const { return certified == triangles; }
+};
+ConformityReport certify_conformity(const std::vector<Vec3<double>>& points, const std::vector<double>& weights,
+                                    const std::vector<Triangle>& triangles);
+
+}  // namespace sliverkit::bounded

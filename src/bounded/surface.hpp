@@ -1,0 +1,54 @@
+// SPDX-License-Identifier: MIT
+// The boundary triangulation B of a bounded domain (experimental paper, Section 2: "a
+// specified two-dimensional triangulation of the domain boundary"): a closed, oriented,
+// 2-manifold triangle mesh without self-intersections, read from OFF, PLY, STL or OBJ
+// through CGAL's readers and checked with CGAL's Polygon_mesh_processing.  No CGAL header
+// here: CGAL stays in surface.cpp.
+#pragma once
+#include "geometry/vec3.hpp"
+
+#include <array>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace sliverkit::bounded {
+
+using geometry::Exact;
+using geometry::Vec3;
+using Triangle = std::array<int, 3>;
+
+/// A surface that is not acceptable as a domain boundary; the message is one line naming the
+/// defect (for self-intersections: how many pairs and one example).
+struct SurfaceError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct Surface {
+  std::vector<Vec3<double>> points;
+  std::vector<Triangle> triangles;  ///< oriented outward (counter-clockwise seen from outside)
+  bool reoriented = false;          ///< the input's faces were all inward and were flipped
+};
+
+/// Reads and checks a surface (format by extension: .off .ply .stl .obj).  Throws
+/// SurfaceError: unreadable file, a non-finite coordinate, duplicate points, a face that is
+/// not a triangle, a degenerate (collinear) triangle, a border (not closed), a non-manifold
+/// edge or vertex, inconsistent orientation, self-intersections, or not bounding a volume.
+Surface read_surface(const std::string& path);
+
+/// The same checks on a surface in memory (e.g. after protection splits).  Returns the
+/// surface, flipped to the outward orientation if all its faces were inward.
+Surface check_surface(Surface s);
+
+/// 6 times the enclosed volume, exactly: sum over the oriented triangles of det(a, b, c).
+Exact six_volume(const Surface& s);
+
+/// Exact inside test through CGAL's Side_of_triangle_mesh (exact predicates): for each query
+/// point +1 inside, 0 on the boundary, -1 outside.  An oracle independent of the
+/// triangulation's own inside/outside labelling.
+std::vector<int> side_of_surface(const Surface& s, const std::vector<Vec3<double>>& queries);
+
+/// Writes the surface as OFF (for the mesh command's outputs and tests).
+std::string format_off(const Surface& s);
+
+}  // namespace sliverkit::bounded
