@@ -156,6 +156,23 @@ struct DomainDelaunay::Impl {
   }
 };
 
+std::vector<int> delaunay_missing_faces(const Surface& boundary) {
+  std::vector<std::pair<Point, int>> input;
+  for (size_t i = 0; i < boundary.points.size(); ++i)
+    input.push_back({Point(boundary.points[i].x, boundary.points[i].y, boundary.points[i].z), static_cast<int>(i)});
+  DT t(input.begin(), input.end());
+  std::vector<DT::Vertex_handle> vh(boundary.points.size());
+  for (auto v = t.finite_vertices_begin(); v != t.finite_vertices_end(); ++v) vh[v->info()] = v;
+  std::vector<int> missing;
+  for (size_t f = 0; f < boundary.triangles.size(); ++f) {
+    Cell c;
+    int i, j, k;
+    const auto& tr = boundary.triangles[f];
+    if (!t.is_facet(vh[tr[0]], vh[tr[1]], vh[tr[2]], c, i, j, k)) missing.push_back(static_cast<int>(f));
+  }
+  return missing;
+}
+
 DomainDelaunay::DomainDelaunay(const Surface& boundary) : impl_(std::make_unique<Impl>()) {
   const auto t0 = std::chrono::steady_clock::now();
   Impl& m = *impl_;

@@ -65,6 +65,10 @@ struct RefineReport {
   double seconds = 0;
 };
 
+/// The boundary triangles (indices) that are not faces of the Delaunay triangulation of the
+/// surface's vertices (CGAL's, exact predicates, symbolic perturbation on ties).
+std::vector<int> delaunay_missing_faces(const Surface& boundary);
+
 /// CGAL's Delaunay triangulation of the domain's vertices with inside/outside labels.
 class DomainDelaunay {
  public:

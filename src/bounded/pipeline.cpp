@@ -104,7 +104,8 @@ PipelineResult run_pipeline(const Surface& input, const PipelineOptions& o) {
   // B: protection.
   auto t0 = std::chrono::steady_clock::now();
   r.boundary = input;
-  r.protection = protect(r.boundary, o.max_splits);
+  const size_t cap = o.max_splits > 0 ? o.max_splits : 10 * input.triangles.size() + 1000;
+  r.protection = protect(r.boundary, cap, delaunay_missing_faces);
   say(r.protection.summary());
   if (r.protection.unprotected > 0) throw SurfaceError(r.protection.summary());
   r.B = surface_row(r.boundary);

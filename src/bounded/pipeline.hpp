@@ -27,7 +27,7 @@ struct PipelineOptions {
   exudation::Order order = exudation::Order::worst_first;
   exudation::Check check = exudation::Check::cross;
   std::uint64_t seed = 1;
-  size_t max_splits = 200000;      ///< protection: edge-split cap
+  size_t max_splits = 0;           ///< protection: edge-split cap (0: 10 x the input's triangles + 1000)
   size_t max_insertions = 2000000; ///< R: sink cap
   bool keep_cells = false;         ///< keep per-cell measures (mesh files, figures)
   std::function<void(const std::string&)> progress;
@@ -47,7 +47,7 @@ struct SurfaceRow {
 /// The exact end-of-stage checks.
 struct StageValidation {
   triangulation::ValidationReport regular;  ///< triangulation of the domain, locally regular
-  ConformityReport conformity;              ///< every boundary triangle a face of Del / Reg
+  ConformityReport conformity;              ///< every boundary triangle a face of Del / Reg (ties counted)
   bool ok() const { return regular.ok && conformity.ok(); }
 };
 

@@ -128,7 +128,7 @@ std::vector<std::pair<int, int>> unprotected_triangles(const std::vector<Vec3<do
     int worst = -1;
     grid.query(around(f.centre, f.radius), [&](int q) {
       if (incident(triangles[t], q) || (worst >= 0 && q > worst)) return;
-      if (power_sign(f, points[q]) != Sign::positive) worst = q;
+      if (power_sign(f, points[q]) == Sign::negative) worst = q;
     });
     if (worst >= 0) out.push_back({static_cast<int>(t), worst});
   }
@@ -141,7 +141,10 @@ std::string ProtectionReport::summary() const {
      << " boundary triangles had a vertex in their equator sphere; " << splits << " edge splits in " << rounds
      << " rounds";
   if (unprotected == 0) {
-    os << "; every equator sphere is empty";
+    os << "; no equator sphere has a vertex inside, every boundary triangle is a Delaunay face";
+  } else if (example_vertex < 0) {
+    os << "; " << unprotected << " triangles are not Delaunay faces (ties on their equator spheres, e.g. triangle "
+       << example_triangle << ")" << (capped ? ", split cap reached" : "");
   } else {
     os << "; " << unprotected << " triangles still unprotected (e.g. triangle " << example_triangle << " and vertex "
        << example_vertex << ")" << (capped ? ", split cap reached: sharp input angles can defeat bisection" : "");
@@ -149,7 +152,7 @@ std::string ProtectionReport::summary() const {
   return os.str();
 }
 
-ProtectionReport protect(Surface& s, size_t max_splits) {
+ProtectionReport protect(Surface& s, size_t max_splits, const MissingFaces& missing_faces) {
   ProtectionReport r;
   r.initial_vertices = s.points.size();
   r.initial_triangles = s.triangles.size();
@@ -158,9 +161,16 @@ ProtectionReport protect(Surface& s, size_t max_splits) {
     return squared_norm(d);
   };
   for (;;) {
-    const auto bad = unprotected_triangles(s.points, s.triangles);
+    auto bad = unprotected_triangles(s.points, s.triangles);
     if (r.rounds == 0) r.initial_unprotected = bad.size();
     r.unprotected = bad.size();
+    if (bad.empty() && missing_faces) {
+      // Ties (a vertex on an equator sphere) leave the face to the triangulation's tie
+      // breaking: the triangles it leaves out are split like offending ones.
+      for (int t : missing_faces(s)) bad.push_back({t, -1});
+      r.missing_faces = bad.size();
+      r.unprotected = bad.size();
+    }
     if (bad.empty()) break;
     r.example_triangle = bad[0].first;
     r.example_vertex = bad[0].second;
@@ -245,7 +255,7 @@ ConformityReport certify_conformity(const std::vector<Vec3<double>>& points, con
   for (size_t ti = 0; ti < triangles.size(); ++ti) {
     const auto& t = triangles[ti];
     const auto oc = geometry::orthocircle(wp(t[0]), wp(t[1]), wp(t[2]));
-    bool certified = false, at_equator = false;
+    bool certified = false, at_equator = false, strict = false;
     if (oc) {
       const Vec3<Exact> c0 = oc->point;
       const Exact r02 = oc->weight;
@@ -254,8 +264,8 @@ ConformityReport certify_conformity(const std::vector<Vec3<double>>& points, con
       const Exact rho2 = r02 > 0 ? r02 : Exact(0);
       const double rho = std::sqrt(to_iv(rho2).sup());
       const double reach = (rho * (1 + std::sqrt(2.0)) + std::sqrt(wmax)) * (1 + 1e-9) + 1e-300;
-      std::optional<Exact> lo, hi;  // open bounds on s
-      bool infeasible = false;
+      std::optional<Exact> lo, hi;  // closed bounds on s: pi(q, s) >= 0 for every q
+      bool infeasible = false, tie = false;
       const Vec3<double> cd{c0.x.get_d(), c0.y.get_d(), c0.z.get_d()};
       grid.query(around(cd, reach), [&](int q) {
         if (infeasible || incident(t, q)) return;
@@ -263,7 +273,8 @@ ConformityReport certify_conformity(const std::vector<Vec3<double>>& points, con
         const Exact p0 = Exact(squared_norm(d) - r02 - Exact(weights[q]));
         const Exact slope = Exact(2 * dot(n, d));
         if (sgn(slope) == 0) {
-          if (sgn(p0) <= 0) infeasible = true;
+          if (sgn(p0) < 0) infeasible = true;
+          if (sgn(p0) == 0) tie = true;  // on every sphere of the pencil
           return;
         }
         const Exact root = Exact(p0 / slope);  // pi(q, s) > 0 iff s < root (slope > 0) or s > root
@@ -273,17 +284,24 @@ ConformityReport certify_conformity(const std::vector<Vec3<double>>& points, con
           if (!lo || root > *lo) lo = root;
         }
       });
-      if (!infeasible && (!lo || !hi || *lo < *hi)) {
-        const bool zero_ok = (!lo || sgn(*lo) < 0) && (!hi || sgn(*hi) > 0);
+      if (!infeasible && (!lo || !hi || *lo <= *hi)) {
+        // the admissible s closest to 0, within s^2 |n|^2 <= R0^2
         const Exact s2max = Exact(rho2 / n2);
-        if (zero_ok) certified = at_equator = true;
-        else if (lo && sgn(*lo) >= 0) certified = Exact(*lo * *lo) < s2max;
-        else if (hi && sgn(*hi) <= 0) certified = Exact(*hi * *hi) < s2max;
+        Exact s0 = 0;
+        if (lo && sgn(*lo) > 0) s0 = *lo;
+        if (hi && sgn(*hi) < 0) s0 = *hi;
+        if (Exact(s0 * s0) <= s2max) {
+          certified = true;
+          at_equator = sgn(s0) == 0;
+          // strict: an open interval of admissible s (every other vertex strictly outside)
+          strict = !tie && (!lo || !hi || *lo < *hi) && (sgn(s0) == 0 ? true : Exact(s0 * s0) < s2max);
+        }
       }
     }
     if (certified) {
       ++r.certified;
       r.at_equator += at_equator ? 1 : 0;
+      r.tied += strict ? 0 : 1;
     } else if (r.first_failure < 0) {
       r.first_failure = static_cast<int>(ti);
     }

@@ -2,8 +2,11 @@
 // Protection of the domain boundary (experimental paper, Section 2): every boundary
 // triangle's equator sphere -- its smallest circumscribing sphere, centred in its plane --
 // must be empty of other vertices; then every Delaunay triangulation of the vertices contains
-// the triangle (a conforming Delaunay triangulation).  "Empty" is decided exactly and
-// strictly: a vertex on the sphere counts as offending (it would leave the face to a tie).
+// the triangle (a conforming Delaunay triangulation).  "Empty" is decided exactly: a vertex
+// strictly inside offends; a vertex on the sphere (a tie, e.g. the fourth corner of a square
+// split in two) leaves the face to the triangulation's tie breaking, so the Delaunay
+// triangulation is then asked which triangles it contains, and the missing ones are split
+// like offending ones.
 //
 // The same spheres give the boundary limits of sliver exudation (Section 3): an interior
 // vertex's weight never gives it a negative weighted square distance to any protecting
@@ -13,6 +16,7 @@
 #include "bounded/surface.hpp"
 #include "geometry/vec3.hpp"
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -50,8 +54,7 @@ class EquatorSpheres {
   std::unique_ptr<BoxGrid> grid_;
 };
 
-/// Triangles of s whose equator sphere contains a vertex of `points` (strictly inside or on
-/// it) other than the triangle's own, as (triangle, vertex) pairs, one per offending
+/// Triangles of s whose equator sphere contains a vertex of `points` strictly inside, other than the triangle's own, as (triangle, vertex) pairs, one per offending
 /// triangle (the vertex of smallest index).  Exact.
 std::vector<std::pair<int, int>> unprotected_triangles(const std::vector<Vec3<double>>& points,
                                                        const std::vector<Triangle>& triangles);
@@ -61,7 +64,8 @@ struct ProtectionReport {
   size_t initial_unprotected = 0;
   size_t splits = 0;       ///< edges split (each adds one vertex and two triangles)
   size_t rounds = 0;
-  size_t unprotected = 0;  ///< offending triangles left (0 = conforming)
+  size_t unprotected = 0;  ///< offending (or missing) triangles left (0 = conforming)
+  size_t missing_faces = 0;  ///< at the last check: protected triangles the Delaunay triangulation left out (ties)
   int example_triangle = -1, example_vertex = -1;
   bool capped = false;     ///< stopped by the split cap
   std::string summary() const;
@@ -75,11 +79,16 @@ struct ProtectionReport {
 /// reached.  Sharp input angles (two sheets of the surface meeting at a small angle) can
 /// defeat bisection: the cap stops it and the report says what is left.  The surface is
 /// re-checked (check_surface) after splitting.
-ProtectionReport protect(Surface& s, size_t max_splits);
+/// The boundary triangles that are not faces of the Delaunay triangulation of the surface's
+/// vertices (bounded/delaunay.hpp, delaunay_missing_faces); empty function: not checked.
+using MissingFaces = std::function<std::vector<int>(const Surface&)>;
+ProtectionReport protect(Surface& s, size_t max_splits, const MissingFaces& missing_faces = {});
 
 /// Certifies, exactly, that each boundary triangle is a face of the regular triangulation of
 /// the weighted vertices: a sphere orthogonal to its three weighted vertices with positive
-/// weighted square distance to every other weighted vertex exists.  The spheres orthogonal to
+/// weighted square distance to every other weighted vertex exists (non-negative: a tie,
+/// counted in `tied`: the triangle is then a face of a regular triangulation, chosen by tie
+/// breaking).  The spheres orthogonal to
 /// the three form a pencil, centres c0 + s n on the normal line through the orthocircle's
 /// centre c0, and pi(q, s) = pi(q, 0) - 2 s n . (q - c0) is affine in s: the admissible s
 /// form an open interval, intersected here with |s| |n| <= R0 (spheres at most sqrt(2) times
@@ -88,6 +97,7 @@ ProtectionReport protect(Surface& s, size_t max_splits);
 struct ConformityReport {
   size_t triangles = 0, certified = 0;
   size_t at_equator = 0;  ///< certified by s = 0 (the weighted equator sphere) itself
+  size_t tied = 0;        ///< certified only with a vertex on the sphere (a face by tie breaking)
   int first_failure = -1;
   bool ok() const { return certified == triangles; }
 };

@@ -28,7 +28,7 @@ struct MeshCliOptions {
   double ratio = 1.0, omega0 = 0.45;
   std::string criterion = "zeta", order = "worst-first", check = "cross";
   std::uint64_t seed = 1;
-  size_t max_splits = 200000, max_sinks = 2000000;
+  size_t max_splits = 0, max_sinks = 2000000;
   bool json = false, quiet = false, no_figure = false;
 };
 
@@ -55,6 +55,7 @@ nlohmann::json validation_json(const bounded::StageValidation& v) {
           {"boundary_triangles", v.conformity.triangles},
           {"boundary_triangles_certified", v.conformity.certified},
           {"certified_by_equator_sphere", v.conformity.at_equator},
+          {"certified_with_ties", v.conformity.tied},
           {"first_problem", v.regular.first_problem}};
 }
 
@@ -70,6 +71,12 @@ nlohmann::json stats_json(const quality::Statistics& s) {
           {"slivers_zeta_below_5", s.slivers_zeta_true},
           {"radius_edge_bins", s.radius_edge_bins.count},
           {"zeta_bins", s.zeta_true_bins.count}};
+}
+
+nlohmann::json mismatch_log(const std::vector<exudation::MismatchRecord>& log) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const auto& m : log) a.push_back({{"vertex", m.vertex}, {"kind", m.kind}, {"detail", m.detail}});
+  return a;
 }
 
 nlohmann::json report_json(const PipelineResult& r, const MeshCliOptions& o) {
@@ -108,6 +115,12 @@ nlohmann::json report_json(const PipelineResult& r, const MeshCliOptions& o) {
           {"decisions", c.total()},
           {"mismatches", c.mismatches()},
           {"exact_invariant_violations", c.exact_invariant_violations},
+          {"decision_counters", {{"pops", c.pops}, {"pop_mismatches", c.pop_mismatches},
+                                 {"invariant_checks", c.invariant_checks}, {"invariant_violations", c.invariant_violations},
+                                 {"argmax", c.argmax}, {"argmax_mismatches", c.argmax_mismatches},
+                                 {"inside", c.inside}, {"inside_mismatches", c.inside_mismatches},
+                                 {"limit", c.limit}, {"limit_mismatches", c.limit_mismatches}}},
+          {"mismatch_log", mismatch_log(r.exude.log)},
           {"ok", r.ok()},
           {"seconds_total", r.seconds_total}};
 }
@@ -260,7 +273,7 @@ CommandRegistrar reg{
       sub.add_option("--order", o->order, "X: input | random | worst-first")->capture_default_str();
       sub.add_option("--check", o->check, "X: exact | cross | none")->capture_default_str();
       sub.add_option("--seed", o->seed, "seed of the random order")->capture_default_str();
-      sub.add_option("--max-splits", o->max_splits, "protection: cap on edge splits")->capture_default_str();
+      sub.add_option("--max-splits", o->max_splits, "protection: cap on edge splits (0: 10 x the input's triangles + 1000)")->capture_default_str();
       sub.add_option("--max-sinks", o->max_sinks, "R: cap on inserted sinks")->capture_default_str();
       sub.add_option("--out", o->out, "output directory")->capture_default_str();
       sub.add_flag("--no-figure", o->no_figure, "do not draw slivers.png");

@@ -162,8 +162,9 @@ ExudeResult exude(Mesh& mesh, const std::vector<Exact>& nn2, const ExudeOptions&
         ++r.counters.inside;
         const Exact& elo = iv.lo.exact();
         const Exact& ehi = iv.hi.exact();
-        const bool inside = wd && (iv.steps == 0 ? Exact(*wd) >= elo && Exact(*wd) < ehi
-                                                 : Exact(*wd) > elo && Exact(*wd) < ehi);
+        // The first interval means "keep the current weight" (its width may be 0 when the
+        // limit is the current weight, e.g. a vertex on a protecting sphere).
+        const bool inside = wd && (iv.steps == 0 ? *wd == current : Exact(*wd) > elo && Exact(*wd) < ehi);
         if (!inside) {
           ++r.counters.inside_mismatches;
           std::ostringstream os;
