@@ -5,7 +5,7 @@
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 pkgs=(g++ cmake make ccache libcgal-dev libgmp-dev libmpfr-dev libboost-dev catch2
-      librapidcheck-dev gnuplot-nox nlohmann-json3-dev libcli11-dev libeigen3-dev libcgal-demo)
+      librapidcheck-dev gnuplot-nox nlohmann-json3-dev libcli11-dev libeigen3-dev openmpi-bin libopenmpi-dev libcgal-demo)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")

@@ -26,3 +26,8 @@ foreach(area ${AREAS})
     endforeach()
   endif()
 endforeach()
+
+# MPI (optional, top-level find_package(MPI)): the launcher for tests/sigma0/test_sigma0_mpi.sh,
+# which exits 77 (skipped) without it.
+set_tests_properties("sigma0: test_sigma0_mpi" PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300
+                     ENVIRONMENT "SLIVERKIT_MPIEXEC=$<$<BOOL:${MPI_CXX_FOUND}>:${MPIEXEC_EXECUTABLE}>")

@@ -3,21 +3,30 @@
 // "Experiments": "how big a constant sigma0 we can expect in practical cases and how sigma0
 // depends on rho0 and on omega0", and "whether some orderings perform better than others";
 // issue 8).  A sweep over rho0 (the target of the ratio refinement; the achieved max r/l is
-// recorded), omega0, n, generator, vertex order and criterion, K seeds per cell.  For each
-// (rho0, n, generator, seed) the points are generated and refined ONCE, written bit-exactly
-// to a temporary .pts under --out, and every (omega0, order, criterion) cell runs the
-// `sliverkit exude` pipeline (exude_pipeline.hpp: --check cross, exact validation) on it.
+// recorded), omega0, n, generator, vertex order and criterion, K seeds per cell.  Each
+// (rho0, n, generator, seed) point set is generated and refined once per worker that has
+// runs on it, written bit-exactly to a temporary .pts (TMPDIR), and each (omega0, order,
+// criterion) run on it is the `sliverkit exude` pipeline (exude_pipeline.hpp: --check cross,
+// exact validation) in a forked child, so a crash is a failed row, not a lost sweep.
+//
+// Scale-out: the runs are shared out statically, the t-th run to do to MPI rank t mod K
+// (`mpirun -np K sliverkit sigma0 ...`, sigma0_mpi.hpp; one rank without a launcher) and
+// within a rank the u-th to local worker process u mod J (--jobs J, default the cores);
+// rank 0 gathers the rows and writes them in the canonical run order, so the CSV does not
+// depend on K or J (the test suite checks it: tests/sigma0/test_sigma0_mpi.sh).
 //
 // The empirical sigma0 of a run is the minimum sigma = V/L^3 over the exuded triangulation.
-// Outputs under --out, all written atomically: sigma0.csv (one row per run, after every
-// point set, so an interrupted sweep leaves its finished rows; a failed run is a row with
-// status "failed:<reason>", never dropped), then from the CSV alone: summary.json,
-// report.md (tables) and gnuplot PNGs.  `sliverkit sigma0 --report-only DIR` regenerates
-// the last three from DIR/sigma0.csv.  Deterministic except the three seconds_* columns
-// (the last three of every row) and nothing else.
+// Outputs under --out, all written atomically: sigma0.csv (one row per run, rewritten at
+// most every 2 s as rows arrive, so an interrupted sweep leaves its finished rows and
+// --resume runs only the others; a failed run is a row with status "failed:<reason>", never
+// dropped), then from the CSV alone: summary.json, report.md (tables) and gnuplot PNGs.
+// `sliverkit sigma0 --report-only DIR` regenerates the last three from DIR/sigma0.csv.
+// Deterministic except the three seconds_* columns (the last three of every row) and
+// nothing else.
 #include "sliverkit_revision.h"
 #include "cli/command.hpp"
 #include "cli/exude_pipeline.hpp"
+#include "cli/sigma0_mpi.hpp"
 #include "constants/claim_constants.hpp"
 #include "constants/parameters.hpp"
 #include "exudation/exude.hpp"
@@ -28,6 +37,8 @@
 #include "quality/sample_statistics.hpp"
 #include "triangulation/refine.hpp"
 
+#include <poll.h>
+#include <sched.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -36,6 +47,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -63,7 +75,8 @@ struct Sigma0Options {
   size_t seeds = 5;
   std::uint64_t seed_base = 1;
   std::string out = "sigma0-out", report_only;
-  bool pair_n_rho0 = false, quiet = false;
+  size_t jobs = 0;  ///< local worker processes per rank; 0: the cores this process may use
+  bool pair_n_rho0 = false, quiet = false, resume = false;
 };
 
 std::string fmt(const char* f, double v) {
@@ -665,7 +678,31 @@ json run_isolated(const ExudeCliOptions& eo) {
 }
 
 
-int run_sweep(const Sigma0Options& o) {
+// One run of the sweep.  The runs are in the canonical order (point sets: rho0 (x n, or zipped
+// with --pair-n-rho0) x seeds; within a point set omega0 x order x criterion), and a run's
+// index is its row's place in sigma0.csv, however the runs were shared out.
+struct RunSpec {
+  size_t pset;  ///< the point set (rho0, n, generator, seed) it exudes
+  std::string rho0;
+  size_t n;
+  std::uint64_t seed;
+  std::string omega0, order, criterion;
+};
+
+std::string run_key(const std::string& rho0, const std::string& n, const std::string& generator,
+                    const std::string& seed, const std::string& omega0, const std::string& order,
+                    const std::string& criterion) {
+  return rho0 + "|" + n + "|" + generator + "|" + seed + "|" + omega0 + "|" + order + "|" + criterion;
+}
+
+struct Plan {
+  Sigma0Options o;
+  std::string command;  ///< what the sweep computes (not --jobs, --resume: they change no row)
+  std::vector<RunSpec> runs;
+};
+
+/// Validates the options (every rank, before MPI starts) and lists the runs.
+Plan make_plan(const Sigma0Options& o) {
   const auto rho0s = parse_list(o.rho0, "--rho0"), omegas = parse_list(o.omega0, "--omega0"),
              ns = parse_list(o.n, "--n"), orders = parse_list(o.order, "--order"),
              crits = parse_list(o.criterion, "--criterion");
@@ -691,114 +728,358 @@ int run_sweep(const Sigma0Options& o) {
     throw InputError(e.what());
   }
   if (o.seeds < 1 || o.seeds > 1000) throw InputError("--seeds must lie in [1, 1000]");
+  if (o.jobs > 1024) throw InputError("--jobs must lie in [0, 1024] (0: the cores this process may use)");
   if (o.pair_n_rho0 && nvals.size() != rho0s.size())
     throw InputError("--pair-n-rho0: --n needs as many values as --rho0 (" + std::to_string(rho0s.size()) + ")");
 
-  Csv csv;
-  csv.git_revision = SLIVERKIT_GIT_REVISION;
-  csv.command = "sliverkit sigma0 --rho0 " + o.rho0 + " --omega0 " + o.omega0 + " --n " + o.n + " --generator " +
-                o.generator + " --order " + o.order + " --criterion " + o.criterion + " --seeds " +
-                std::to_string(o.seeds) + " --seed-base " + std::to_string(o.seed_base) + " --check " + o.check +
-                (o.pair_n_rho0 ? " --pair-n-rho0" : "") + " --out " + o.out;
-  std::error_code ec;
-  fs::create_directories(o.out, ec);
-  if (ec) throw InputError("--out " + o.out + ": " + ec.message());
-  const std::string csv_path = o.out + "/sigma0.csv";
-  write_file_atomically(csv_path, format_csv(csv));
-
-  struct Group {
-    std::string rho0;
-    size_t n;
-  };
-  std::vector<Group> groups;
+  Plan p;
+  p.o = o;
+  p.command = "sliverkit sigma0 --rho0 " + o.rho0 + " --omega0 " + o.omega0 + " --n " + o.n + " --generator " +
+              o.generator + " --order " + o.order + " --criterion " + o.criterion + " --seeds " +
+              std::to_string(o.seeds) + " --seed-base " + std::to_string(o.seed_base) + " --check " + o.check +
+              (o.pair_n_rho0 ? " --pair-n-rho0" : "") + " --out " + o.out;
+  std::vector<std::pair<std::string, size_t>> groups;  // (rho0, n)
   for (size_t i = 0; i < rho0s.size(); ++i)
     if (o.pair_n_rho0)
       groups.push_back({rho0s[i], nvals[i]});
     else
       for (size_t n : nvals) groups.push_back({rho0s[i], n});
-  const size_t total = groups.size() * o.seeds * omegas.size() * orders.size() * crits.size();
-  size_t done = 0;
-  const auto t_all = std::chrono::steady_clock::now();
-  for (const auto& grp : groups)
-    for (size_t k = 0; k < o.seeds; ++k) {
-      const std::uint64_t seed = o.seed_base + k;
-      // One point set per (rho0, n, generator, seed), reused by every cell.
-      const auto t0 = std::chrono::steady_clock::now();
-      pointsets::GeneratorOptions g;
-      g.generator = pointsets::parse_generator(o.generator);
-      g.n = grp.n;
-      g.seed = seed;
-      triangulation::RefinementOptions ro;
-      ro.rho0 = parse_double(grp.rho0, "--rho0");
-      const auto ref = triangulation::refine_to_ratio(pointsets::generate_points(g), ro);
-      const double seconds_refinement = since(t0);
-      const std::string pts = o.out + "/tmp-points-rho0-" + grp.rho0 + "-n-" + std::to_string(grp.n) + "-seed-" +
-                              std::to_string(seed) + ".pts";
-      write_file_atomically(pts, io::format_points(ref.points, io::PointFormat::pts));
+  size_t pset = 0;
+  for (const auto& [rho0, n] : groups)
+    for (size_t k = 0; k < o.seeds; ++k, ++pset)
       for (const auto& om : omegas)
         for (const auto& ord : orders)
-          for (const auto& crit : crits) {
-            Row r{{"rho0_target", grp.rho0}, {"rho0_achieved", g12(ref.max_ratio)},
-                  {"refinement_reached", ref.reached ? "1" : "0"}, {"omega0", om}, {"n", std::to_string(grp.n)},
-                  {"generator", o.generator}, {"vertices", std::to_string(ref.points.size())},
-                  {"seed", std::to_string(seed)}, {"order", ord}, {"criterion", crit},
-                  {"seconds_refinement", fmt("%.3f", seconds_refinement)}};
-            if (!ref.reached) {
-              r["status"] = sanitize("failed:refinement: " + ref.stop_reason);
-            } else {
-              ExudeCliOptions eo;
-              eo.points = pts;
-              eo.seed = seed;
-              eo.omega0 = parse_double(om, "--omega0");
-              eo.criterion = crit;
-              eo.order = ord;
-              eo.check = o.check;
-              eo.quiet = true;
-              try {
-                const json j = run_isolated(eo);
-                const auto& b = j["before"];
-                const auto& a = j["after"];
-                r["status"] = "ok";
-                r["min_sigma_before"] = g12(j["min_sigma_before"].get<double>());
-                r["min_sigma_after"] = g12(j["min_sigma_after"].get<double>());
-                r["min_zeta_before_deg"] = g12(j["min_dihedral_before_deg"].get<double>());
-                r["min_zeta_after_deg"] = g12(j["min_dihedral_after_deg"].get<double>());
-                r["min_sine_zeta_before_deg"] = g12(j["min_sine_dihedral_before_deg"].get<double>());
-                r["min_sine_zeta_after_deg"] = g12(j["min_sine_dihedral_after_deg"].get<double>());
-                r["slivers_zeta5_before"] = std::to_string(b["slivers_zeta_below_5"].get<size_t>());
-                r["slivers_zeta5_after"] = std::to_string(a["slivers_zeta_below_5"].get<size_t>());
-                r["slivers_sigma001_before"] = std::to_string(b["slivers_sigma"].get<size_t>());
-                r["slivers_sigma001_after"] = std::to_string(a["slivers_sigma"].get<size_t>());
-                r["tetrahedra_before"] = std::to_string(b["tetrahedra"].get<size_t>());
-                r["tetrahedra_after"] = std::to_string(a["tetrahedra"].get<size_t>());
-                r["weights_changed"] = std::to_string(j["weights_changed"].get<size_t>());
-                r["fraction_weights_changed"] = g17(j["fraction_weights_changed"].get<double>());
-                r["decisions"] = std::to_string(j["decisions"].get<size_t>());
-                r["mismatches"] = std::to_string(j["mismatches"].get<size_t>());
-                r["seconds_exudation"] = fmt("%.3f", j["seconds"].get<double>());
-              } catch (const std::exception& e) {  // recorded, never dropped
-                r["status"] = sanitize(std::string("failed:") + e.what());
-              }
-            }
-            r["seconds_run"] = fmt("%.3f", since(t0));
-            csv.rows.push_back(r);
-            ++done;
-            if (!o.quiet)
-              std::cerr << "sigma0: " << done << "/" << total << " rho0 " << grp.rho0 << " n " << grp.n << " ("
-                        << ref.points.size() << " vertices) seed " << seed << " omega0 " << om << " " << ord << " "
-                        << crit << ": " << (r["status"] == "ok" ? "sigma0 " + r["min_sigma_after"] : r["status"])
-                        << " [" << fmt("%.0f", since(t_all)) << " s]" << std::endl;
-          }
-      fs::remove(pts, ec);
-      write_file_atomically(csv_path, format_csv(csv));  // the finished rows survive an interruption
+          for (const auto& crit : crits) p.runs.push_back({pset, rho0, n, o.seed_base + k, om, ord, crit});
+  return p;
+}
+
+/// The key columns of a run's row (all a failed row is sure to have).
+Row key_row(const Plan& plan, const RunSpec& s) {
+  return {{"rho0_target", s.rho0}, {"omega0", s.omega0},          {"n", std::to_string(s.n)},
+          {"generator", plan.o.generator}, {"seed", std::to_string(s.seed)}, {"order", s.order},
+          {"criterion", s.criterion}};
+}
+
+void write_all(int fd, const std::string& s) {
+  for (size_t off = 0; off < s.size();) {
+    const ssize_t w = write(fd, s.data() + off, s.size() - off);
+    if (w < 0 && errno == EINTR) continue;
+    if (w <= 0) throw std::runtime_error("write to the sweep's supervisor failed");
+    off += static_cast<size_t>(w);
+  }
+}
+
+/// The rows of `mine` (indices into plan.runs, ascending), computed in this (worker) process:
+/// each point set refined once, into a .pts under `tmpdir`, and each run the exude pipeline in
+/// a forked child (run_isolated).  Each finished row goes to `fd` as the line
+/// "index<TAB>csv line".  Timings: seconds_refinement is the point set's refinement (in this
+/// worker), seconds_exudation the pipeline's exudation alone, seconds_run the run (fork,
+/// triangulation, exudation, validation, statistics) without the refinement.
+void work(const Plan& plan, const std::vector<size_t>& mine, int fd, const std::string& tmpdir) {
+  const auto& o = plan.o;
+  size_t current = static_cast<size_t>(-1);
+  triangulation::RefinementResult ref;
+  std::string refine_error, pts;
+  double seconds_refinement = 0;
+  std::error_code ec;
+  for (const size_t idx : mine) {
+    const RunSpec& s = plan.runs[idx];
+    if (s.pset != current) {  // one point set per (rho0, n, generator, seed), reused by its runs
+      current = s.pset;
+      refine_error.clear();
+      if (!pts.empty()) fs::remove(pts, ec);
+      pts.clear();
+      const auto t0 = std::chrono::steady_clock::now();
+      try {
+        pointsets::GeneratorOptions g;
+        g.generator = pointsets::parse_generator(o.generator);
+        g.n = s.n;
+        g.seed = s.seed;
+        triangulation::RefinementOptions ro;
+        ro.rho0 = parse_double(s.rho0, "--rho0");
+        ref = triangulation::refine_to_ratio(pointsets::generate_points(g), ro);
+        pts = tmpdir + "/points-" + std::to_string(s.pset) + ".pts";
+        write_file_atomically(pts, io::format_points(ref.points, io::PointFormat::pts));
+      } catch (const std::exception& e) {
+        refine_error = e.what();
+      }
+      seconds_refinement = since(t0);
     }
-  write_report(o.out, csv);
-  size_t failures = 0;
-  for (const auto& r : csv.rows) failures += r.at("status") != "ok";
-  std::cout << "sliverkit sigma0: " << csv.rows.size() << " runs (" << failures << " failed) in "
-            << fmt("%.1f", since(t_all)) << " s; written " << csv_path << ", " << o.out << "/summary.json, " << o.out
-            << "/report.md and the figures\n";
+    Row r = key_row(plan, s);
+    r["seconds_refinement"] = fmt("%.3f", seconds_refinement);
+    const auto t1 = std::chrono::steady_clock::now();
+    if (!refine_error.empty()) {
+      r["status"] = sanitize("failed:refinement: " + refine_error);
+    } else {
+      r["rho0_achieved"] = g12(ref.max_ratio);
+      r["refinement_reached"] = ref.reached ? "1" : "0";
+      r["vertices"] = std::to_string(ref.points.size());
+      if (!ref.reached) {
+        r["status"] = sanitize("failed:refinement: " + ref.stop_reason);
+      } else {
+        ExudeCliOptions eo;
+        eo.points = pts;
+        eo.seed = s.seed;
+        eo.omega0 = parse_double(s.omega0, "--omega0");
+        eo.criterion = s.criterion;
+        eo.order = s.order;
+        eo.check = o.check;
+        eo.quiet = true;
+        try {
+          const json j = run_isolated(eo);
+          const auto& b = j["before"];
+          const auto& a = j["after"];
+          r["status"] = "ok";
+          r["min_sigma_before"] = g12(j["min_sigma_before"].get<double>());
+          r["min_sigma_after"] = g12(j["min_sigma_after"].get<double>());
+          r["min_zeta_before_deg"] = g12(j["min_dihedral_before_deg"].get<double>());
+          r["min_zeta_after_deg"] = g12(j["min_dihedral_after_deg"].get<double>());
+          r["min_sine_zeta_before_deg"] = g12(j["min_sine_dihedral_before_deg"].get<double>());
+          r["min_sine_zeta_after_deg"] = g12(j["min_sine_dihedral_after_deg"].get<double>());
+          r["slivers_zeta5_before"] = std::to_string(b["slivers_zeta_below_5"].get<size_t>());
+          r["slivers_zeta5_after"] = std::to_string(a["slivers_zeta_below_5"].get<size_t>());
+          r["slivers_sigma001_before"] = std::to_string(b["slivers_sigma"].get<size_t>());
+          r["slivers_sigma001_after"] = std::to_string(a["slivers_sigma"].get<size_t>());
+          r["tetrahedra_before"] = std::to_string(b["tetrahedra"].get<size_t>());
+          r["tetrahedra_after"] = std::to_string(a["tetrahedra"].get<size_t>());
+          r["weights_changed"] = std::to_string(j["weights_changed"].get<size_t>());
+          r["fraction_weights_changed"] = g17(j["fraction_weights_changed"].get<double>());
+          r["decisions"] = std::to_string(j["decisions"].get<size_t>());
+          r["mismatches"] = std::to_string(j["mismatches"].get<size_t>());
+          r["seconds_exudation"] = fmt("%.3f", j["seconds"].get<double>());
+        } catch (const std::exception& e) {  // recorded, never dropped
+          r["status"] = sanitize(std::string("failed:") + e.what());
+        }
+      }
+    }
+    r["seconds_run"] = fmt("%.3f", since(t1));
+    write_all(fd, std::to_string(idx) + "\t" + csv_line(r));
+  }
+  if (!pts.empty()) fs::remove(pts, ec);
+}
+
+/// One local worker: a forked process running work() on its share, its rows coming back
+/// through a pipe.
+struct Worker {
+  pid_t pid = -1;
+  int fd = -1;
+  std::string buffer, tmpdir;
+  std::vector<size_t> runs;
+  std::set<size_t> received;
+};
+
+Worker spawn_worker(const Plan& plan, std::vector<size_t> runs) {
+  Worker w;
+  w.runs = std::move(runs);
+  std::string t = (fs::temp_directory_path() / "sliverkit-sigma0-XXXXXX").string();
+  if (!mkdtemp(t.data())) throw std::runtime_error("cannot create a temporary directory like " + t);
+  w.tmpdir = t;
+  int fd[2];
+  if (pipe(fd) != 0) throw std::runtime_error("pipe() failed");
+  std::cout.flush();
+  std::cerr.flush();
+  const pid_t pid = fork();
+  if (pid < 0) throw std::runtime_error("fork() failed");
+  if (pid == 0) {
+    close(fd[0]);
+    int code = 0;
+    try {
+      work(plan, w.runs, fd[1], w.tmpdir);
+    } catch (const std::exception& e) {
+      std::cerr << "sliverkit sigma0: worker: " << e.what() << std::endl;
+      code = 4;
+    }
+    close(fd[1]);
+    _exit(code);
+  }
+  close(fd[1]);
+  w.fd = fd[0];
+  w.pid = pid;
+  return w;
+}
+
+/// --jobs 0: the cores this process may run on; divided among the ranks of this node unless
+/// the launcher bound each rank to its own cores (Open MPI's mpirun binds to cores at -np 2).
+size_t default_jobs(const sigma0_mpi::Session& mpi) {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  long usable = sched_getaffinity(0, sizeof set, &set) == 0 ? CPU_COUNT(&set) : 0;
+  const long online = sysconf(_SC_NPROCESSORS_ONLN);
+  if (usable <= 0) usable = online > 0 ? online : 1;
+  if (online > 0 && usable < online) return static_cast<size_t>(usable);  // bound: use what we were given
+  return static_cast<size_t>(std::max<long>(1, usable / std::max(1, mpi.local_size())));
+}
+
+/// A status that says the run was killed from outside (an interrupted sweep): --resume redoes it.
+bool killed_from_outside(const std::string& status) {
+  for (const char* s : {"signal 1 ", "signal 2 ", "signal 9 ", "signal 15 "})
+    if (status.find(std::string("crashed with ") + s) != std::string::npos) return true;
+  return false;
+}
+
+int sweep(const Plan& plan, const sigma0_mpi::Session& mpi) {
+  const auto& o = plan.o;
+  const bool root = mpi.rank() == 0;
+  const auto t_all = std::chrono::steady_clock::now();
+  const std::string csv_path = o.out + "/sigma0.csv";
+  Csv csv;
+  csv.git_revision = SLIVERKIT_GIT_REVISION;
+  csv.command = plan.command;
+  std::map<size_t, Row> rows;  // rank 0: every row so far, by run index
+  std::string resumed_text;    // the run indices rank 0 resumed from the CSV, to every rank
+  if (root) {
+    std::error_code ec;
+    fs::create_directories(o.out, ec);
+    if (ec) throw InputError("--out " + o.out + ": " + ec.message());
+    if (o.resume && fs::exists(csv_path)) {
+      const Csv old = read_csv(csv_path);
+      if (old.command != plan.command)
+        throw InputError("--resume: " + csv_path + " was written by another sweep: '" + old.command + "'");
+      std::map<std::string, size_t> index;
+      for (size_t i = 0; i < plan.runs.size(); ++i) {
+        const Row k = key_row(plan, plan.runs[i]);
+        index[run_key(k.at("rho0_target"), k.at("n"), k.at("generator"), k.at("seed"), k.at("omega0"), k.at("order"),
+                      k.at("criterion"))] = i;
+      }
+      for (const auto& r : old.rows) {
+        const auto it = index.find(run_key(r.at("rho0_target"), r.at("n"), r.at("generator"), r.at("seed"),
+                                           r.at("omega0"), r.at("order"), r.at("criterion")));
+        if (it == index.end())
+          throw InputError("--resume: " + csv_path + " has a row that is not a run of this sweep (rho0 " +
+                           r.at("rho0_target") + ", omega0 " + r.at("omega0") + ", n " + r.at("n") + ", seed " +
+                           r.at("seed") + ")");
+        if (!killed_from_outside(r.at("status"))) rows.emplace(it->second, r);
+      }
+    }
+    for (const auto& [i, r] : rows) resumed_text += std::to_string(i) + ",";
+    csv.rows.clear();
+    for (const auto& [i, r] : rows) csv.rows.push_back(r);
+    write_file_atomically(csv_path, format_csv(csv));
+  }
+  mpi.broadcast(resumed_text);
+  std::set<size_t> resumed;
+  for (const auto& s : split(resumed_text, ','))
+    if (!s.empty()) resumed.insert(std::stoul(s));
+  std::vector<size_t> todo;
+  for (size_t i = 0; i < plan.runs.size(); ++i)
+    if (!resumed.count(i)) todo.push_back(i);
+
+  // Static sharding, two levels: the t-th run to do goes to rank t mod K, and the u-th run of
+  // a rank to its local worker u mod J.  Each worker refines the point sets of its runs.
+  const size_t nranks = static_cast<size_t>(mpi.size()), rank = static_cast<size_t>(mpi.rank());
+  std::vector<std::vector<size_t>> of_rank(nranks);
+  for (size_t t = 0; t < todo.size(); ++t) of_rank[t % nranks].push_back(todo[t]);
+  const std::vector<size_t>& mine = of_rank[rank];
+  const size_t jobs = std::max<size_t>(1, std::min(o.jobs ? o.jobs : default_jobs(mpi), mine.size()));
+  std::vector<Worker> workers;
+  for (size_t j = 0; j < jobs && j < mine.size(); ++j) {
+    std::vector<size_t> share;
+    for (size_t u = j; u < mine.size(); u += jobs) share.push_back(mine[u]);
+    workers.push_back(spawn_worker(plan, std::move(share)));
+  }
+
+  const size_t total = plan.runs.size();
+  auto last_write = std::chrono::steady_clock::now();
+  const auto store = [&](const std::string& line) {  // rank 0: one finished run
+    const size_t tab = line.find('\t');
+    if (tab == std::string::npos) throw std::runtime_error("sigma0: malformed row line from a worker");
+    const size_t idx = std::stoul(line.substr(0, tab));
+    std::string text = line.substr(tab + 1);
+    if (!text.empty() && text.back() == '\n') text.pop_back();
+    const auto cells = split(text, ',');
+    if (idx >= total || cells.size() != kColumns.size() || rows.count(idx))
+      throw std::runtime_error("sigma0: bad or duplicate row " + std::to_string(idx) + " from a worker");
+    Row r;
+    for (size_t c = 0; c < kColumns.size(); ++c) r[kColumns[c]] = cells[c];
+    rows.emplace(idx, r);
+    if (!o.quiet)
+      std::cerr << "sigma0: " << rows.size() << "/" << total << " rho0 " << r["rho0_target"] << " n " << r["n"] << " ("
+                << r["vertices"] << " vertices) seed " << r["seed"] << " omega0 " << r["omega0"] << " " << r["order"]
+                << " " << r["criterion"] << ": " << (r["status"] == "ok" ? "sigma0 " + r["min_sigma_after"] : r["status"])
+                << " [" << fmt("%.0f", since(t_all)) << " s]" << std::endl;
+    if (since(last_write) >= 2.0) {  // the finished rows survive an interruption (--resume)
+      csv.rows.clear();
+      for (const auto& [i, row] : rows) csv.rows.push_back(row);
+      write_file_atomically(csv_path, format_csv(csv));
+      last_write = std::chrono::steady_clock::now();
+    }
+  };
+  const auto deliver = [&](const std::string& line) { root ? store(line) : mpi.send_to_root(line); };
+
+  size_t open = workers.size();
+  while (open > 0 || (root && rows.size() < total)) {
+    std::vector<pollfd> pfds;
+    std::vector<Worker*> polled;
+    for (auto& w : workers)
+      if (w.fd >= 0) pfds.push_back({w.fd, POLLIN, 0}), polled.push_back(&w);
+    const int timeout_ms = nranks > 1 || pfds.empty() ? 20 : -1;
+    const int ready = poll(pfds.data(), pfds.size(), timeout_ms);
+    if (ready < 0 && errno != EINTR) throw std::runtime_error("poll() failed");
+    for (size_t i = 0; ready > 0 && i < pfds.size(); ++i) {
+      if (!(pfds[i].revents & (POLLIN | POLLHUP | POLLERR))) continue;
+      Worker& w = *polled[i];
+      char buf[65536];
+      const ssize_t got = read(w.fd, buf, sizeof buf);
+      if (got < 0 && errno == EINTR) continue;
+      if (got > 0) {
+        w.buffer.append(buf, static_cast<size_t>(got));
+        for (size_t nl; (nl = w.buffer.find('\n')) != std::string::npos;) {
+          const std::string line = w.buffer.substr(0, nl + 1);
+          w.buffer.erase(0, nl + 1);
+          w.received.insert(std::stoul(line.substr(0, line.find('\t'))));
+          deliver(line);
+        }
+        continue;
+      }
+      // The worker is done (or died): every run of its share not received is a failed row.
+      close(w.fd);
+      w.fd = -1;
+      --open;
+      int status = 0;
+      waitpid(w.pid, &status, 0);
+      std::error_code ec;
+      fs::remove_all(w.tmpdir, ec);
+      const std::string why = WIFSIGNALED(status) ? "crashed with signal " + std::to_string(WTERMSIG(status))
+                                                  : "exited with code " + std::to_string(WEXITSTATUS(status));
+      for (const size_t idx : w.runs)
+        if (!w.received.count(idx)) {
+          Row r = key_row(plan, plan.runs[idx]);
+          r["status"] = sanitize("failed:the worker process " + why + " (refinement or bookkeeping) before this run");
+          deliver(std::to_string(idx) + "\t" + csv_line(r));
+        }
+    }
+    if (root) {
+      std::string line;
+      while (mpi.try_receive(line)) store(line);
+    }
+  }
+  if (root) {
+    csv.rows.clear();
+    for (const auto& [i, r] : rows) csv.rows.push_back(r);
+    write_file_atomically(csv_path, format_csv(csv));
+    write_report(o.out, csv);
+    size_t failures = 0;
+    for (const auto& r : csv.rows) failures += r.at("status") != "ok";
+    std::cout << "sliverkit sigma0: " << csv.rows.size() << " runs (" << failures << " failed, " << resumed.size()
+              << " resumed) in " << fmt("%.1f", since(t_all)) << " s on " << nranks << " rank" << (nranks > 1 ? "s" : "")
+              << " x " << jobs << " job" << (jobs > 1 ? "s" : "") << "; written " << csv_path << ", " << o.out
+              << "/summary.json, " << o.out << "/report.md and the figures\n";
+  }
+  mpi.barrier();
   return 0;
+}
+
+int run_sweep(const Sigma0Options& o) {
+  const Plan plan = make_plan(o);  // bad input: exit 2 on every rank, before MPI starts
+  sigma0_mpi::Session mpi;
+  if (mpi.size() == 1) return sweep(plan, mpi);
+  try {
+    return sweep(plan, mpi);
+  } catch (const std::exception& e) {  // one rank's error must not leave the others waiting
+    std::cerr << "sliverkit: error: rank " << mpi.rank() << ": " << e.what() << std::endl;
+    mpi.abort(2);
+    throw;
+  }
 }
 
 CommandRegistrar reg{
@@ -822,6 +1103,12 @@ CommandRegistrar reg{
       sub.add_option("--report-only", o->report_only,
                      "regenerate summary.json, report.md and the figures of DIR from DIR/sigma0.csv; no runs");
       sub.add_flag("--quiet", o->quiet, "no progress on stderr");
+      sub.add_option("--jobs", o->jobs,
+                     "local worker processes (per MPI rank); 0: the cores this process may run on, shared by the "
+                     "ranks of a node unless the launcher bound them")
+          ->capture_default_str();
+      sub.add_flag("--resume", o->resume,
+                   "keep the finished rows of an existing OUT/sigma0.csv of the same sweep and run only the others");
       return [o] {
         if (!o->report_only.empty()) {
           write_report(o->report_only, read_csv(o->report_only + "/sigma0.csv"));

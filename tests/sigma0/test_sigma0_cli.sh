@@ -3,7 +3,8 @@
 # CLI contract of `sliverkit sigma0` on a tiny sweep (seconds): the CSV header lines and
 # columns, one row per run, determinism (two sweeps give the same bytes once the comment
 # lines and the three trailing seconds_* columns are stripped), --report-only regenerates
-# summary.json and report.md from the CSV alone, and bad input is one line, exit 2.
+# summary.json and report.md from the CSV alone, --resume of a finished sweep runs nothing
+# and keeps its rows, and bad input is one line, exit 2.
 # Usage: test_sigma0_cli.sh /path/to/sliverkit
 source "$(dirname "$0")/../support/cli_lib.sh" "$1"
 
@@ -40,6 +41,10 @@ cp "$tmp/a/summary.json" "$tmp/summary.before"
 check "--report-only exits 0" [ $? -eq 0 ]
 check "--report-only regenerates the same summary.json" cmp -s "$tmp/summary.before" "$tmp/a/summary.json"
 check "no temporary point files left" [ -z "$(ls "$tmp/a" | grep tmp-points)" ]
+cp "$csv" "$tmp/csv.before"
+"$sk" "${sweep[@]}" --out "$tmp/a" --resume >"$tmp/r.out" 2>/dev/null
+check "--resume of a finished sweep runs nothing" grep -q ' 4 runs (0 failed, 4 resumed)' "$tmp/r.out"
+check "--resume keeps the finished rows, timings included" cmp -s "$tmp/csv.before" "$csv"
 if command -v gnuplot >/dev/null 2>&1; then
   check "sigma0-vs-omega0.png is a PNG" grep -q PNG <(head -c 8 "$tmp/a/sigma0-vs-omega0.png")
   check "ordering.png is a PNG" grep -q PNG <(head -c 8 "$tmp/a/ordering.png")
@@ -53,5 +58,8 @@ expect_error "n not a number" "--n" sigma0 --n abc --out "$tmp/e"
 expect_error "empty list item" "empty item" sigma0 --omega0 0.2,,0.3 --out "$tmp/e"
 expect_error "pair-n-rho0 length mismatch" "pair-n-rho0" sigma0 --rho0 1,2 --n 50 --pair-n-rho0 --out "$tmp/e"
 expect_error "report-only without a CSV" "cannot open" sigma0 --report-only "$tmp/nowhere"
+expect_error "--resume of another sweep's CSV" "written by another sweep" \
+  sigma0 --rho0 1.5 --omega0 0.45 --n 80 --seeds 2 --quiet --resume --out "$tmp/a"
+expect_error "--jobs out of range" "--jobs" sigma0 --jobs 5000 --out "$tmp/e"
 check "bad input runs nothing" [ ! -e "$tmp/e" ]
 exit $fail
