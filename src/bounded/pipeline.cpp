@@ -167,7 +167,7 @@ PipelineResult run_pipeline(const Surface& input, const PipelineOptions& o) {
     if (sgn(w) < 0 || w > w0 * nn2[v]) ++r.limits.weight_property_violations;
     if (sgn(w) > 0) {
       ++r.limits.changed;
-      if (spheres.min_power(r.X.mesh.points[v], static_cast<int>(v), w + 1) < w) ++r.limits.violations;
+      if (spheres.min_power(r.X.mesh.points[v], static_cast<int>(v), w) < w) ++r.limits.violations;
     }
   }
   r.seconds_total = since(t_all);

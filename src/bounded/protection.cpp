@@ -267,6 +267,21 @@ ConformityReport certify_conformity(const std::vector<Vec3<double>>& points, con
       std::optional<Exact> lo, hi;  // closed bounds on s: pi(q, s) >= 0 for every q
       bool infeasible = false, tie = false;
       const Vec3<double> cd{c0.x.get_d(), c0.y.get_d(), c0.z.get_d()};
+      // Filter: s = 0 (the weighted equator sphere) with every vertex certainly outside.
+      const FilteredSphere f = filtered(Sphere<Exact>{c0, r02});
+      bool equator_certain = true;
+      grid.query(around(cd, reach), [&](int q) {
+        if (equator_certain && !incident(t, q)) {
+          const Interval dx = Interval(points[q].x) - f.cx, dy = Interval(points[q].y) - f.cy,
+                         dz = Interval(points[q].z) - f.cz;
+          if (!((dx * dx + dy * dy + dz * dz - f.r2 - Interval(weights[q])).inf() > 0)) equator_certain = false;
+        }
+      });
+      if (equator_certain) {
+        ++r.certified;
+        ++r.at_equator;
+        continue;
+      }
       grid.query(around(cd, reach), [&](int q) {
         if (infeasible || incident(t, q)) return;
         const Vec3<Exact> d = exact(points[q]) - c0;
