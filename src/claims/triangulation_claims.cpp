@@ -21,6 +21,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 
 
@@ -68,22 +69,45 @@ std::vector<double> random_admissible_weights(const std::vector<Exact>& nn2, con
 
 TriangulationStudy build_triangulation_study(const TriangulationStudyOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
+  const auto since = [](std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+  };
   TriangulationStudy s;
   s.options = o;
-  pointsets::GeneratorOptions g;
-  g.n = o.n;
-  g.seed = o.seed;
   triangulation::RefinementOptions ro;
   ro.rho0 = o.rho0.get_d();
   if (Exact(ro.rho0) > o.rho0) ro.rho0 = std::nextafter(ro.rho0, 0.0);
-  ro.max_points = o.max_points ? o.max_points : 20 * o.n + 200;
-  const auto ref = triangulation::refine_to_ratio(pointsets::generate_points(g), ro);
+  const auto refine = [&](size_t n) {
+    pointsets::GeneratorOptions g;
+    g.n = n;
+    g.seed = o.seed;
+    ro.max_points = o.max_points ? o.max_points : 20 * n + 200;
+    return triangulation::refine_to_ratio(pointsets::generate_points(g), ro);
+  };
+  size_t n = o.n;
+  auto ref = [&] {
+    if (o.target_points == 0) return refine(n);
+    // Rescale n by target / |S0| (the growth under refinement is not linear in n) until
+    // |S0| is within 15% of the target, at most three times after the pilot.
+    n = std::max<size_t>(100, o.target_points / 30);
+    auto r = refine(n);
+    for (int k = 0; k < 3 && r.reached; ++k) {
+      const double f = static_cast<double>(o.target_points) / static_cast<double>(r.points.size());
+      if (std::abs(f - 1) <= 0.15) break;
+      n = std::max<size_t>(50, static_cast<size_t>(std::llround(static_cast<double>(n) * f)));
+      r = refine(n);
+    }
+    return r;
+  }();
+  s.uniform_points = n;
   s.ratio_reached = ref.reached;
   s.max_radius_edge = ref.max_ratio;
+  s.seconds_refinement = since(t0);
   if (!ref.reached) {
-    s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    s.seconds = since(t0);
     return s;
   }
+  const auto t1 = std::chrono::steady_clock::now();
   s.delaunay = triangulation::periodic_delaunay(ref.points);
   s.nn2 = triangulation::nearest_neighbour_distance2(s.delaunay);
   s.weighted.push_back({"delaunay", s.delaunay});
@@ -112,6 +136,8 @@ TriangulationStudy build_triangulation_study(const TriangulationStudyOptions& o)
   for (int k = 0; k < o.random_assignments; ++k)
     regular(random_admissible_weights(s.nn2, o.omega0, o.seed * 1000003ull + static_cast<std::uint64_t>(k)),
             "random-" + std::to_string(k + 1));
+  s.seconds_weighted = since(t1);
+  const auto t2 = std::chrono::steady_clock::now();
   if (o.trajectories) {
     const exudation::Mesh mesh(s.delaunay);
     const Exact w2 = o.omega0 * o.omega0;
@@ -120,7 +146,8 @@ TriangulationStudy build_triangulation_study(const TriangulationStudyOptions& o)
       s.trajectories.push_back(exudation::pump_vertex<Exact>(mesh, static_cast<int>(p), Exact(w2 * s.nn2[p]),
                                                              exudation::Criterion::sigma, true));
   }
-  s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  s.seconds_trajectories = since(t2);
+  s.seconds = since(t0);
   return s;
 }
 
@@ -143,27 +170,64 @@ Exact nz2(const EPoint& z, const PeriodicMesh& m, int v, const Offset& ov, const
 }
 }  // namespace
 
-Claim6Result measure_claim6(const PeriodicMesh& del, const std::vector<Exact>& nn2) {
-  Claim6Result r;
-  const EdgeGraph g = graph_of(del);
-  for (const auto& c : del.cells) {
-    const auto t = del.exact_tetrahedron(c);
-    auto cs = geometry::circumsphere(t[0], t[1], t[2], t[3]);
-    if (!cs) continue;
-    for (int i = 0; i < 4; ++i) {
-      const int v = c.vertex[i];
-      for (int k = 0; k < 2; ++k) {
-        const EPoint z = k == 0 ? cs->point : Exact(1, 2) * (cs->point + t[i]);
-        const Exact ratio2 = nz2(z, del, v, c.offset[i], g) / nn2[v];
-        ++r.spheres;
-        if (ratio2 > r.max_ratio2) r.max_ratio2 = ratio2;
-        if (k == 0) {
-          ++r.circumspheres;
-          if (ratio2 > r.max_ratio2_circumcentres) r.max_ratio2_circumcentres = ratio2;
-        }
+void for_each_claim6_centre(const PeriodicMesh& del, int samples_per_vertex, std::uint64_t seed,
+                            const std::function<void(int, const EPoint&, CentreKind)>& visit) {
+  // The circumcentre of every cell once, then per vertex x its Voronoi vertices in x's frame.
+  std::vector<std::optional<EPoint>> cc(del.cells.size());
+  std::vector<std::vector<std::pair<int, int>>> incident(del.points.size());  // (cell, corner)
+  for (size_t ci = 0; ci < del.cells.size(); ++ci) {
+    const auto t = del.exact_tetrahedron(del.cells[ci]);
+    if (auto cs = geometry::circumsphere(t[0], t[1], t[2], t[3])) cc[ci] = cs->point;
+    for (int i = 0; i < 4; ++i) incident[del.cells[ci].vertex[i]].push_back({static_cast<int>(ci), i});
+  }
+  Rng rng(seed);
+  std::vector<EPoint> vv;
+  for (size_t x = 0; x < del.points.size(); ++x) {
+    const EPoint X = at(del, static_cast<int>(x), Offset{0, 0, 0});
+    vv.clear();
+    for (const auto& [ci, i] : incident[x]) {
+      if (!cc[ci]) continue;
+      const Offset& o = del.cells[ci].offset[i];
+      vv.push_back(EPoint{cc[ci]->x - o[0], cc[ci]->y - o[1], cc[ci]->z - o[2]});
+    }
+    for (const EPoint& v : vv) {
+      visit(static_cast<int>(x), v, CentreKind::voronoi_vertex);
+      visit(static_cast<int>(x), EPoint(Exact(1, 2) * (X + v)), CentreKind::midpoint);
+    }
+    if (vv.empty()) continue;
+    for (int k = 0; k < samples_per_vertex; ++k) {
+      Exact u[4], sum = 0;
+      for (auto& w : u) {
+        w = 1 + static_cast<long>(rng.next() % 65536u);
+        sum += w;
       }
+      EPoint z = u[0] * X;
+      for (int j = 1; j < 4; ++j) z = z + u[j] * vv[rng.next() % vv.size()];
+      visit(static_cast<int>(x), EPoint(Exact(1 / sum) * z), CentreKind::sampled);
     }
   }
+}
+
+Exact claim6_nz2(const EPoint& z, const PeriodicMesh& m, int x, const EdgeGraph& g) {
+  return nz2(z, m, x, Offset{0, 0, 0}, g);
+}
+
+Claim6Result measure_claim6(const PeriodicMesh& del, const std::vector<Exact>& nn2, int samples_per_vertex,
+                            std::uint64_t seed) {
+  Claim6Result r;
+  const EdgeGraph g = graph_of(del);
+  for_each_claim6_centre(del, samples_per_vertex, seed, [&](int x, const EPoint& z, CentreKind kind) {
+    const Exact ratio2 = nz2(z, del, x, Offset{0, 0, 0}, g) / nn2[x];
+    ++r.spheres;
+    if (ratio2 > r.max_ratio2) r.max_ratio2 = ratio2;
+    if (kind == CentreKind::voronoi_vertex) {
+      ++r.circumspheres;
+      if (ratio2 > r.max_ratio2_circumcentres) r.max_ratio2_circumcentres = ratio2;
+    } else if (kind == CentreKind::sampled) {
+      ++r.sampled;
+      if (ratio2 > r.max_ratio2_sampled) r.max_ratio2_sampled = ratio2;
+    }
+  });
   return r;
 }
 
@@ -482,22 +546,14 @@ const RegistryData& registry_data(const Exact& rho0, const Exact& omega0) {
   if (!s.ratio_reached) return d;
   const PeriodicMesh& del = s.delaunay;
   const EdgeGraph gd = graph_of(del);
-  // Claim 6: x, z and the Delaunay neighbours of x.
-  for (const auto& c : del.cells) {
-    const auto t = del.exact_tetrahedron(c);
-    auto cs = geometry::circumsphere(t[0], t[1], t[2], t[3]);
-    if (!cs) continue;
-    for (int i = 0; i < 4; ++i)
-      for (int k = 0; k < 2; ++k) {
-        Configuration cf;
-        const EPoint z = k == 0 ? cs->point : Exact(1, 2) * (cs->point + t[i]);
-        cf.points = {WPoint{t[i], 0}, WPoint{z, 0}};
-        for (const auto& e : gd[c.vertex[i]])
-          cf.others.push_back(
-              WPoint{at(del, e.q, Offset{e.o[0] + c.offset[i][0], e.o[1] + c.offset[i][1], e.o[2] + c.offset[i][2]}), 0});
-        d.c6.push_back(std::move(cf));
-      }
-  }
+  // Claim 6: x, z (Voronoi vertices, midpoints, two seeded random points of Vor(x) per x)
+  // and the Delaunay neighbours of x.
+  for_each_claim6_centre(del, 2, 1, [&](int x, const EPoint& z, CentreKind) {
+    Configuration cf;
+    cf.points = {WPoint{at(del, x, Offset{0, 0, 0}), 0}, WPoint{z, 0}};
+    for (const auto& e : gd[x]) cf.others.push_back(WPoint{at(del, e.q, e.o), 0});
+    d.c6.push_back(std::move(cf));
+  });
   // Claims 7, 8: cells and triangles of every weighted triangulation (Delaunay included).
   for (const auto& wt : s.weighted)
     for (const auto& c : wt.mesh.cells) {
@@ -586,7 +642,8 @@ ClaimCheck claim6() {
   c.title = "Talmor: N(z) <= c_T N(x) for empty spheres through x (real triangulations)";
   c.statement = "Del S with Ratio Property [rho0], (z, Z^2) empty through x in S: N(z) <= c_T N(x), "
                 "c_T = 64 rho0^2 M^c";
-  c.hypotheses = kStudy + "; x a vertex, z its Voronoi vertices (circumcentres) and the midpoints of x z";
+  c.hypotheses = kStudy + "; x a vertex, z its Voronoi vertices (circumcentres), the midpoints of x z, and two seeded random "
+                          "points of the Voronoi cell of x";
   c.steps = {{"empty", "|z - x| <= |z - y| for every Delaunay neighbour y of x", StepKind::inequality, StepRole::step},
              {"as_printed", "N(z) <= c_T N(x), c_T = rho1 / (1 + omega0)", StepKind::inequality, StepRole::conclusion}};
   c.sample = [](Rng& rng, const Context& ctx) { return pick(registry_data(ctx.rho0, ctx.omega0).c6, rng); };

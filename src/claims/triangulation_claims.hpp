@@ -14,6 +14,7 @@
 #include "triangulation/periodic_mesh.hpp"
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,10 @@ struct TriangulationStudyOptions {
   int random_assignments = 2;  ///< random admissible weight assignments (beside the exuder's)
   bool trajectories = true;    ///< pump every vertex of Del S (exact) for K and the pigeonhole
   size_t max_points = 0;       ///< refinement cap (0: 20 n + 200)
+  /// If > 0, n is chosen so that |S0| after refinement is about target_points: starting from
+  /// max(100, target/30) uniform points (same seed), n is rescaled by target / |S0| until |S0|
+  /// is within 15% of the target (at most three rescalings).
+  size_t target_points = 0;
 };
 
 struct WeightedTriangulation {
@@ -46,7 +51,9 @@ struct TriangulationStudy {
   /// Every vertex pumped over W(p) = [0, omega0^2 N(p)^2] in Del S (the others at weight 0),
   /// exact, with the lifetimes of every star cell met.
   std::vector<exudation::PumpTrajectory<Exact>> trajectories;
-  double seconds = 0;
+  size_t uniform_points = 0;   ///< n actually used (differs from options.n with target_points)
+  double seconds = 0;          ///< all of it
+  double seconds_refinement = 0, seconds_weighted = 0, seconds_trajectories = 0;
 };
 
 /// Builds everything above.
@@ -56,6 +63,17 @@ TriangulationStudy build_triangulation_study(const TriangulationStudyOptions& op
 std::vector<double> random_admissible_weights(const std::vector<Exact>& nn2, const Exact& omega0,
                                               std::uint64_t seed);
 
+// ---- Edge graphs (Claims 6, 9, 10, 11) ---------------------------------------------------
+
+/// An edge p -> q + offset (q's copy in p's frame, p at offset 0), both directions stored.
+struct GraphEdge {
+  int q;
+  triangulation::Offset o;
+  bool operator<(const GraphEdge& e) const { return q != e.q ? q < e.q : o < e.o; }
+};
+/// G: adjacency of every vertex of S0, sorted, unique.
+using EdgeGraph = std::vector<std::vector<GraphEdge>>;
+
 // ---- Claim 6: N(z) <= c_T N(x) for empty spheres (z, Z^2) through x ------------------------
 
 struct Claim6Result {
@@ -63,12 +81,27 @@ struct Claim6Result {
   Exact max_ratio2 = 0;        ///< max (N(z)/N(x))^2
   long circumspheres = 0;      ///< of which z a Voronoi vertex (Delaunay circumcentre)
   Exact max_ratio2_circumcentres = 0;
+  long sampled = 0;            ///< of which z a seeded random point of the Voronoi cell of x
+  Exact max_ratio2_sampled = 0;
 };
-/// x ranges over S0, z over the Voronoi vertices of x (circumcentres of the cells at x) and
-/// the midpoints of the segments from x to them (inside the convex Voronoi cell of x, so the
-/// sphere centred at z through x is empty).  For z in Vor(x), N(z) = min over the Delaunay
-/// neighbours y of x of |z - y| (the second-nearest point of z is a Delaunay neighbour of x).
-Claim6Result measure_claim6(const PeriodicMesh& delaunay, const std::vector<Exact>& nn2);
+/// The centre z of an empty sphere through x (x a vertex of S0 at offset 0, z in x's frame).
+enum class CentreKind { voronoi_vertex, midpoint, sampled };
+/// Calls visit(x, z, kind) for every vertex x of S0 and every z in Vor(x):
+///  - the Voronoi vertices of x (the circumcentres of the cells at x, one per incident cell);
+///  - the midpoints of x and each of them;
+///  - samples_per_vertex seeded random points z = (u0 x + u1 v1 + u2 v2 + u3 v3) / sum u,
+///    v1..v3 random Voronoi vertices of x and u0..u3 random integers in [1, 2^16] (exact:
+///    Vor(x) is convex, bounded, and contains x and its vertices, so z is in Vor(x)).
+/// Same seed, same centres in the same order.
+void for_each_claim6_centre(const PeriodicMesh& delaunay, int samples_per_vertex, std::uint64_t seed,
+                            const std::function<void(int x, const geometry::Vec3<Exact>& z, CentreKind kind)>& visit);
+/// N(z)^2 for z in Vor(x): min over the Delaunay neighbours y of x of |z - y|^2 (the
+/// second-nearest point of S to z is a Delaunay neighbour of x).  neighbours = graph of Del S.
+Exact claim6_nz2(const geometry::Vec3<Exact>& z, const PeriodicMesh& delaunay, int x,
+                 const EdgeGraph& neighbours);
+/// max N(z)/N(x) over the centres above; N(x)^2 = nn2[x].
+Claim6Result measure_claim6(const PeriodicMesh& delaunay, const std::vector<Exact>& nn2, int samples_per_vertex = 0,
+                            std::uint64_t seed = 1);
 
 // ---- Claim 7: Z/L <= rho1 over the cells of Del S^ ----------------------------------------
 
@@ -101,14 +134,6 @@ Claim9Result measure_claim9(const std::vector<WeightedTriangulation>& ts, const 
 
 // ---- Claims 10, 11: length variation and degree in G, an under-approximation of K ----------
 
-/// An edge p -> q + offset (q's copy in p's frame, p at offset 0), both directions stored.
-struct GraphEdge {
-  int q;
-  triangulation::Offset o;
-  bool operator<(const GraphEdge& e) const { return q != e.q ? q < e.q : o < e.o; }
-};
-/// G: adjacency of every vertex of S0, sorted, unique.
-using EdgeGraph = std::vector<std::vector<GraphEdge>>;
 /// Adds the edges of the cells of a triangulation.
 void add_triangulation_edges(EdgeGraph& g, const PeriodicMesh& mesh);
 /// Adds the edges of every star cell met during the trajectories (the cones' lifetimes).

@@ -5,6 +5,7 @@
 // LHS/RHS, a shrunk exact counterexample when violated; with --search the adversarial
 // tightness search.  Output is a function of the options only (timing only with --timing).
 #include "claims/claim_check.hpp"
+#include "claims/empirical_report.hpp"
 #include "claims/runner.hpp"
 #include "cli/command.hpp"
 #include "constants/parameters.hpp"
@@ -14,6 +15,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -31,6 +33,11 @@ struct ClaimsOptions {
   std::uint64_t seed = 1;
   std::string rho0 = "0.75,1,2", omega0 = "0.1,0.3,0.45";
   std::string out;
+  // --empirical: proofs/EMPIRICAL.md (issue 7)
+  bool empirical = false, params_given = false;
+  size_t table_n = 10000;
+  std::string trend, plots;
+  int assignments = 8, claim6_samples = 4;
 };
 
 std::vector<Exact> parse_list(const std::string& text, const std::string& what) {
@@ -62,7 +69,54 @@ std::string fmt_params(const Exact& r, const Exact& w) {
   return "rho0=" + constants::format_decimal(r) + " omega0=" + constants::format_decimal(w);
 }
 
+/// `--empirical`: the report of Claims 6-11 and the Sliver Theorem on real triangulations,
+/// the markdown on stdout (and --out), the PNGs into --plots.
+int run_empirical(const ClaimsOptions& o) {
+  EmpiricalOptions e;
+  if (o.params_given) {
+    e.configs.clear();
+    for (const Exact& r : parse_list(o.rho0, "--rho0"))
+      for (const Exact& w : parse_list(o.omega0, "--omega0")) {
+        try {
+          constants::check_parameters(r, w);
+        } catch (const constants::ParameterError& err) {
+          throw InputError(err.what());
+        }
+        e.configs.push_back({r, w});
+      }
+  }
+  if (o.table_n < 10) throw InputError("--table-n must be at least 10, got " + std::to_string(o.table_n));
+  if (o.assignments < 1) throw InputError("--assignments must be positive, got " + std::to_string(o.assignments));
+  if (o.claim6_samples < 0) throw InputError("--claim6-samples must be >= 0");
+  e.n = o.table_n;
+  if (!o.trend.empty())
+    for (const Exact& t : parse_list(o.trend, "--trend")) {
+      if (t.get_den() != 1 || t < 10) throw InputError("--trend: sizes must be integers >= 10");
+      e.trend.push_back(static_cast<size_t>(t.get_d()));
+    }
+  e.seed = o.seed;
+  e.random_assignments = o.assignments;
+  e.claim6_samples = o.claim6_samples;
+  e.timing = o.timing;
+  e.plots = !o.plots.empty();
+  namespace fs = std::filesystem;
+  if (e.plots) {
+    const fs::path base = o.out.empty() ? fs::current_path() : fs::absolute(o.out).parent_path();
+    std::string link = fs::absolute(o.plots).lexically_normal().lexically_relative(base.lexically_normal()).string();
+    e.plot_link = link.empty() || link == "." ? "" : link + "/";
+  }
+  const EmpiricalReport rep = empirical_report(e);
+  if (e.plots) {
+    fs::create_directories(o.plots);
+    for (const auto& [name, png] : rep.pngs) write_file_atomically((fs::path(o.plots) / name).string(), png);
+  }
+  if (!o.out.empty()) write_file_atomically(o.out, rep.markdown);
+  std::cout << rep.markdown;
+  return 0;
+}
+
 int run_claims(const ClaimsOptions& o) {
+  if (o.empirical) return run_empirical(o);
   if (o.list) {
     for (const auto& c : claim_checks()) {
       std::cout << "Claim " << c.number << ": " << c.title << "\n";
@@ -228,15 +282,28 @@ CommandRegistrar reg{
       sub.add_flag("--search", o->search, "adversarial search for sup LHS/RHS of every bound");
       sub.add_option("--iterations", o->iterations, "search evaluations per bound and grid point")
           ->capture_default_str();
-      sub.add_option("--rho0", o->rho0, "comma-separated Ratio Property parameters (exact decimals)")
-          ->capture_default_str();
-      sub.add_option("--omega0", o->omega0, "comma-separated Weight Property parameters in (0, 1/2)")
-          ->capture_default_str();
+      auto* r = sub.add_option("--rho0", o->rho0, "comma-separated Ratio Property parameters (exact decimals)")
+                    ->capture_default_str();
+      auto* w = sub.add_option("--omega0", o->omega0, "comma-separated Weight Property parameters in (0, 1/2)")
+                    ->capture_default_str();
       sub.add_flag("--json", o->json, "machine-readable output");
       sub.add_flag("--timing", o->timing, "include run times (the output is then not byte-reproducible)");
       sub.add_flag("--list", o->list, "list the registered claims and their steps");
       sub.add_option("--out", o->out, "also write the output to this file (atomically)");
-      return [o] { return run_claims(*o); };
+      sub.add_flag("--empirical", o->empirical,
+                   "Claims 6-11 and the Sliver Theorem on real triangulations: the report proofs/EMPIRICAL.md "
+                   "(rho0 1 and 2, omega0 0.45 unless --rho0/--omega0 are given)");
+      sub.add_option("--table-n", o->table_n, "--empirical: |S0| (about) of the full sections")->capture_default_str();
+      sub.add_option("--trend", o->trend, "--empirical: comma-separated further |S0| for the trend table");
+      sub.add_option("--assignments", o->assignments, "--empirical: random admissible weight assignments")
+          ->capture_default_str();
+      sub.add_option("--claim6-samples", o->claim6_samples, "--empirical: random points of each Voronoi cell (Claim 6)")
+          ->capture_default_str();
+      sub.add_option("--plots", o->plots, "--empirical: write the distribution plots (PNG, gnuplot) into this directory");
+      return [o, r, w] {
+        o->params_given = r->count() > 0 || w->count() > 0;
+        return run_claims(*o);
+      };
     }};
 
 }  // namespace

@@ -178,8 +178,10 @@ TEST_CASE("Claim 8: max edge ratio within triangles agrees with brute force, bel
 TEST_CASE("Claim 6: N(z) from Delaunay neighbours equals brute force over S, below c_T", "[claims_triangulation][claim6]") {
   const auto& s = tiny_study();
   const auto& m = s.delaunay;
-  const auto r = measure_claim6(m, s.nn2);
-  CHECK(r.spheres == 8 * static_cast<long>(m.cells.size()));
+  const auto r = measure_claim6(m, s.nn2, 3, 7);
+  CHECK(r.spheres == 8 * static_cast<long>(m.cells.size()) + 3 * static_cast<long>(m.points.size()));
+  CHECK(r.sampled == 3 * static_cast<long>(m.points.size()));
+  CHECK(r.max_ratio2 >= r.max_ratio2_sampled);
   // At a circumcentre, N(z) = Z and N(x) <= an edge <= 2Z: the ratio is at least 1/2.
   CHECK(r.max_ratio2_circumcentres >= Exact(1, 4));
   CHECK(r.max_ratio2 >= r.max_ratio2_circumcentres);
@@ -277,82 +279,65 @@ TEST_CASE("registry rows 6-11 and 15 run, 6-8 10 11 15 hold, 9 is vacuous", "[cl
   CHECK(run.steps[0].sup_log10_ratio > 5000);  // log10(sin(min angle) / eta0)
 }
 
-// The empirical table of issue 7 (hidden: run with `test_claims_triangulation "[.table]"`,
-// SLIVERKIT_TABLE_N=200 by default): every measured value next to the paper's constant.
-TEST_CASE("empirical table of Claims 6-11 and the Sliver Theorem", "[.table]") {
-  const char* env = std::getenv("SLIVERKIT_TABLE_N");
-  const size_t n = env ? static_cast<size_t>(std::atol(env)) : 200;
-  for (const char* rho : {"1", "2"}) {
-    TriangulationStudyOptions o;
-    o.n = n;
-    o.seed = 1;
-    o.rho0 = Exact(rho);
-    o.omega0 = Exact(9, 20);
-    o.random_assignments = 4;
-    auto t0 = std::chrono::steady_clock::now();
-    const auto lap = [&t0] {
-      const auto t1 = std::chrono::steady_clock::now();
-      const double s = std::chrono::duration<double>(t1 - t0).count();
-      t0 = t1;
-      return s;
-    };
-    o.trajectories = false;
-    const auto base = build_triangulation_study(o);
-    const double t_base = lap();
-    o.trajectories = true;
-    const auto s = build_triangulation_study(o);
-    const double t_all = lap();
-    REQUIRE(s.ratio_reached);
-    const auto k = paper_constants(o.rho0, o.omega0);
-    std::printf("\n## rho0 = %s, omega0 = 0.45, n = %zu uniform (seed 1) -> %zu points after refinement "
-                "(max X/L %.4f); study %.1f s without, %.1f s with trajectories\n",
-                rho, n, s.delaunay.points.size(), s.max_radius_edge, t_base, t_all - 0.0);
-    std::printf("| claim | measured | paper constant | gap (orders of magnitude) |\n|---|---|---|---|\n");
-    const auto c6 = measure_claim6(s.delaunay, s.nn2);
-    lap();
-    const double m6 = 0.5 * log10_abs(c6.max_ratio2);
-    std::printf("| 6 max N(z)/N(x) (%ld spheres; circumcentres only: %.4f) | %.4f | log10 c_T = %.2f | %.1f |\n",
-                c6.spheres, std::sqrt(c6.max_ratio2_circumcentres.get_d()), std::pow(10, m6), k.log10_cT,
-                k.log10_cT - m6);
-    for (const auto& t : s.weighted) {
-      const auto r7 = measure_claim7(t.mesh), r8 = measure_claim8(t.mesh);
-      const double m7 = 0.5 * log10_abs(r7.max_ratio2), m8 = 0.5 * log10_abs(r8.max_ratio2);
-      std::printf("| 7 max Z/L, %s (%ld cells) | %.4f | log10 rho1 = %.2f | %.1f |\n", t.label.c_str(), r7.items,
-                  std::pow(10, m7), k.log10_rho1, k.log10_rho1 - m7);
-      std::printf("| 8 max edge ratio in triangles, %s | %.4f | log10 C8 = %.2f | %.1f |\n", t.label.c_str(),
-                  std::pow(10, m8), k.log10_C8, k.log10_C8 - m8);
-    }
-    const auto c9 = measure_claim9(s.weighted, o.omega0);
-    std::printf("| 9 min |pu|/|pq| at angle < 1/5/10 deg (%ld/%ld/%ld of %ld pairs) | %.3f / %.3f / %.3f | c9 = %.3f | "
-                "%.2f (at 10 deg) |\n",
-                c9.pairs_below[0], c9.pairs_below[1], c9.pairs_below[2], c9.pairs, c9.min_ratio_below[0],
-                c9.min_ratio_below[1], c9.min_ratio_below[2], c9.c9,
-                std::log10(c9.min_ratio_below[2]) - k.log10_c9);
-    std::printf("| 9 smallest angle of any pair | %.2f deg | | |\n", c9.smallest_angle);
-    std::printf("| 9 smallest angle with |pu|/|pq| < c9 | %.2f deg | log10 eta0 = %.2f (rad) | %.1f |\n",
-                c9.smallest_failing_angle, k.log10_eta0,
-                std::log10(c9.smallest_failing_angle * 3.14159265358979 / 180) - k.log10_eta0);
-    const auto gg = measure_claims10_11(s);
-    for (size_t i = 0; i < gg.stats.size(); ++i) {
-      const auto& g = gg.stats[i];
-      const double nu = 0.5 * log10_abs(g.max_nu2);
-      std::printf("| 10/11 G = Del S ...%s: %ld edges, mean degree %.2f | nu %.3f, degree %ld | log10 log10 nu0 = "
-                  "%.2f, log10 log10 delta0 = %.2f | log10 log10 gap %.1f / %.1f |\n",
-                  gg.stage[i].c_str(), g.edges, g.mean_degree, std::pow(10, nu), g.max_degree, k.log10_log10_nu0,
-                  k.log10_log10_delta0, k.log10_log10_nu0 - std::log10(nu),
-                  k.log10_log10_delta0 - std::log10(std::log10(static_cast<double>(g.max_degree))));
-    }
-    const auto th = measure_sliver_theorem(s, {0.01, 0.02, 0.05, 0.1});
-    const double ms = 0.5 * log10_abs(th.min_sigma2_exuded), md = 0.5 * log10_abs(th.min_sigma2_delaunay);
-    std::printf("| Sliver Theorem min sigma: Del S %.5f, exuded %.5f | %.5f | log10 -log10 sigma0 = %.2f | log10 log10 gap "
-                "%.1f |\n",
-                std::pow(10, md), std::pow(10, ms), std::pow(10, ms), k.log10_neg_log10_sigma0,
-                k.log10_neg_log10_sigma0 - std::log10(-ms));
-    for (const auto& p : th.pigeonhole)
-      std::printf("| pigeonhole sigma < %.2f: subintervals per p max %ld mean %.2f; |I(p)|/|W(p)| max %.3f mean %.3f; "
-                  "fully covered %ld of %zu | | | |\n",
-                  p.threshold, p.max_subintervals, p.mean_subintervals, p.max_covered_fraction,
-                  p.mean_covered_fraction, p.fully_covered, s.trajectories.size());
-    std::printf("(measurements %.1f s)\n", lap());
+namespace {
+/// Squared distances from z to every point of S in the 27 copies of S0 around [0,1)^3 (z is
+/// within half a period of x in S0 and N(z) < 1/2, so the two nearest are among them), sorted.
+std::vector<Exact> all_distances2(const PeriodicMesh& m, const Vec3<Exact>& z) {
+  std::vector<Exact> d;
+  for (size_t v = 0; v < m.points.size(); ++v)
+    for (int a = -1; a <= 1; ++a)
+      for (int b = -1; b <= 1; ++b)
+        for (int c = -1; c <= 1; ++c)
+          d.push_back(sliverkit::geometry::squared_distance(z, pt(m, static_cast<int>(v), Offset{a, b, c})));
+  std::sort(d.begin(), d.end());
+  return d;
+}
+}  // namespace
+
+TEST_CASE("Claim 6: random points of Voronoi cells are in Vor(x), N(z) agrees with brute force, seeded",
+          "[claims_triangulation][claim6]") {
+  const auto& s = tiny_study();
+  const auto& m = s.delaunay;
+  const std::uint64_t seed = sliverkit::testing::test_seed("claim6 Voronoi samples", 11);
+  sliverkit::claims::EdgeGraph g(m.points.size());
+  add_triangulation_edges(g, m);
+  // The centres are a function of the seed: the same seed twice gives the same centres.
+  std::vector<std::pair<int, Vec3<Exact>>> a, b;
+  for_each_claim6_centre(m, 2, seed, [&](int x, const Vec3<Exact>& z, CentreKind k) {
+    if (k == CentreKind::sampled) a.push_back({x, z});
+  });
+  for_each_claim6_centre(m, 2, seed, [&](int x, const Vec3<Exact>& z, CentreKind k) {
+    if (k == CentreKind::sampled) b.push_back({x, z});
+  });
+  REQUIRE(a.size() == 2 * m.points.size());
+  REQUIRE(a.size() == b.size());
+  for (size_t i = 0; i < a.size(); ++i) {
+    CHECK(a[i].first == b[i].first);
+    CHECK(a[i].second.x == b[i].second.x);
   }
+  // A different seed moves the samples.
+  size_t moved = 0, i = 0;
+  for_each_claim6_centre(m, 2, seed + 1, [&](int, const Vec3<Exact>& z, CentreKind k) {
+    if (k == CentreKind::sampled && !(z.x == a[i++].second.x)) ++moved;
+  });
+  CHECK(moved > a.size() / 2);
+  // Brute force on the first samples: x is a nearest point of S to z (the sphere centred at z
+  // through x is empty) and N(z), the second-smallest distance, is the neighbour formula.
+  Exact brute_max = 0;
+  for (size_t k = 0; k < std::min<size_t>(40, a.size()); ++k) {
+    const auto& [x, z] = a[k];
+    const auto d = all_distances2(m, z);
+    CHECK(sliverkit::geometry::squared_distance(z, pt(m, x, Offset{0, 0, 0})) == d[0]);
+    const Exact nz2 = claim6_nz2(z, m, x, g);
+    CHECK(nz2 == d[1]);
+    brute_max = std::max(brute_max, Exact(d[1] / s.nn2[x]));
+  }
+  CHECK(brute_max > Exact(1, 4));
+  // measure_claim6's sampled maximum is at least the brute force over those samples, and equals
+  // the maximum of the neighbour formula over all samples.
+  const auto r = measure_claim6(m, s.nn2, 2, seed);
+  Exact all_max = 0;
+  for (const auto& [x, z] : a) all_max = std::max(all_max, Exact(claim6_nz2(z, m, x, g) / s.nn2[x]));
+  CHECK(r.max_ratio2_sampled == all_max);
+  CHECK(r.max_ratio2_sampled >= brute_max);
 }

@@ -1,0 +1,354 @@
+// SPDX-License-Identifier: MIT
+// proofs/EMPIRICAL.md, see the header.  The measurements are the library's measure_*
+// functions; this file only runs them, formats them, and renders the distributions.
+#include "claims/empirical_report.hpp"
+
+#include "constants/parameters.hpp"
+#include "io/gnuplot.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdarg>
+#include <cstdio>
+#include <functional>
+#include <map>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+namespace sliverkit::claims {
+namespace {
+
+std::string fmt(const char* f, ...) {
+  char b[512];
+  va_list ap;
+  va_start(ap, f);
+  std::vsnprintf(b, sizeof b, f, ap);
+  va_end(ap);
+  return b;
+}
+
+double sqrt_d(const Exact& x2) { return std::pow(10.0, 0.5 * log10_abs(x2)); }
+
+double seconds_since(std::chrono::steady_clock::time_point& t) {
+  const auto now = std::chrono::steady_clock::now();
+  const double s = std::chrono::duration<double>(now - t).count();
+  t = now;
+  return s;
+}
+
+std::string dec(const Exact& x) { return constants::format_decimal(x); }
+
+std::string tag_of(const StudySummary& s) { return "rho" + dec(s.rho0) + "-omega" + dec(s.omega0); }
+
+std::vector<double> as_double(const std::vector<long>& v) { return {v.begin(), v.end()}; }
+
+const std::vector<double> kThresholds = {0.01, 0.02, 0.05, 0.1};
+const double kQuantiles[] = {0, 0.1, 0.5, 0.9, 0.99, 1};
+
+std::string quantile_cells(const std::vector<double>& v, const char* f) {
+  std::string out;
+  for (double q : kQuantiles) out += " " + fmt(f, quantile(v, q)) + " |";
+  return out;
+}
+
+/// CDF of nu(p, G) (Del S and the full G) as step curves.
+std::string nu_plot(const StudySummary& s) {
+  const auto& first = s.growth.stats.front();
+  const auto& last = s.growth.stats.back();
+  std::string data;
+  for (const auto* st : {&first, &last}) {
+    std::vector<double> v = st->nu;
+    std::sort(v.begin(), v.end());
+    for (size_t i = 0; i < v.size(); ++i)
+      data += fmt("%.6f %.6f\n", v[i], static_cast<double>(i + 1) / static_cast<double>(v.size()));
+    data += "\n\n";
+  }
+  const std::string script =
+      "set terminal pngcairo size 900,600 noenhanced\nset output \"plot.png\"\n"
+      "set title " + io::gnuplot_string(fmt("Claim 10: CDF of nu(p, G) over the %zu vertices, rho0 = %s, omega0 = %s",
+                                             s.points, dec(s.rho0).c_str(), dec(s.omega0).c_str())) +
+      "\nset xlabel \"nu(p, G) = longest / shortest edge of G at p\"\nset ylabel \"fraction of vertices\"\n"
+      "set yrange [0:1]\nset grid\nset key bottom right\n"
+      "plot \"data.dat\" index 0 using 1:2 with steps lw 2 title \"G = Del S\", "
+      "\"data.dat\" index 1 using 1:2 with steps lw 2 dt 2 title " +
+      io::gnuplot_string("G = all " + std::to_string(s.growth.stats.size()) + " stages (full under-approximation of K)") +
+      "\n";
+  return io::gnuplot_png(script, {{"data.dat", data}});
+}
+
+/// Histogram of the degree of p in G (Del S and the full G), side by side.
+std::string degree_plot(const StudySummary& s) {
+  const auto& first = s.growth.stats.front();
+  const auto& last = s.growth.stats.back();
+  std::map<long, std::pair<long, long>> h;
+  for (long d : first.degree) ++h[d].first;
+  for (long d : last.degree) ++h[d].second;
+  std::string data;
+  for (const auto& [d, c] : h) data += fmt("%ld %ld %ld\n", d, c.first, c.second);
+  const std::string script =
+      "set terminal pngcairo size 900,600 noenhanced\nset output \"plot.png\"\n"
+      "set title " + io::gnuplot_string(fmt("Claim 11: degree of p in G over the %zu vertices, rho0 = %s, omega0 = %s",
+                                             s.points, dec(s.rho0).c_str(), dec(s.omega0).c_str())) +
+      "\nset xlabel \"degree of p in G\"\nset ylabel \"vertices\"\nset grid\nset key top right\n"
+      "set style fill solid 0.6\nset boxwidth 0.4\n"
+      "plot \"data.dat\" using ($1-0.2):2 with boxes title \"G = Del S\", "
+      "\"data.dat\" using ($1+0.2):3 with boxes title \"G = full under-approximation of K\"\n";
+  return io::gnuplot_png(script, {{"data.dat", data}});
+}
+
+/// Edges, max degree and max nu of G against the number of random admissible assignments.
+std::string growth_plot(const StudySummary& s) {
+  std::string data;
+  int k = 0;
+  for (size_t i = 0; i < s.growth.stage.size(); ++i) {
+    if (s.growth.stage[i].rfind("+random-", 0) != 0) continue;
+    const auto& g = s.growth.stats[i];
+    data += fmt("%d %ld %.6f %ld\n", ++k, g.edges, g.mean_degree, g.max_degree);
+  }
+  const std::string script =
+      "set terminal pngcairo size 900,600 noenhanced\nset output \"plot.png\"\n"
+      "set title " + io::gnuplot_string(fmt("G = Del S + exuded + k random admissible assignments, rho0 = %s, omega0 = %s",
+                                             dec(s.rho0).c_str(), dec(s.omega0).c_str())) +
+      "\nset xlabel \"k (random admissible assignments)\"\nset ylabel \"mean degree of G\"\n"
+      "set y2label \"max degree of G\"\nset ytics nomirror\nset y2tics\nset grid\nset key top left\n"
+      "plot \"data.dat\" using 1:3 with linespoints lw 2 pt 7 title \"mean degree\", "
+      "\"data.dat\" using 1:4 axes x1y2 with linespoints lw 2 pt 5 dt 2 title \"max degree (right axis)\"\n";
+  return io::gnuplot_png(script, {{"data.dat", data}});
+}
+
+void section(std::ostringstream& md, const StudySummary& s, const EmpiricalOptions& o, EmpiricalReport& rep) {
+  const PaperConstants k = paper_constants(s.rho0, s.omega0);
+  md << "\n## rho0 = " << dec(s.rho0) << ", omega0 = " << dec(s.omega0) << ": |S0| = " << s.points << " (n = "
+     << s.uniform << " uniform points, seed " << o.seed << ", refined to max X/L " << fmt("%.4f", s.max_radius_edge)
+     << ")\n\n";
+  if (o.timing)
+    md << fmt("Time: %.1f s = study %.1f s (refinement %.1f, Del S^ of the exuder and %d random assignments %.1f, "
+              "exact trajectories %.1f) + measurements %.1f s (Claim 6 %.1f, Claims 7-8 %.1f, Claim 9 %.1f, "
+              "Claims 10-11 %.1f, Sliver Theorem %.1f).\n\n",
+              s.seconds_total(), s.seconds_refinement + s.seconds_weighted + s.seconds_trajectories,
+              s.seconds_refinement, o.random_assignments, s.seconds_weighted, s.seconds_trajectories,
+              s.seconds_c6 + s.seconds_c78 + s.seconds_c9 + s.seconds_c1011 + s.seconds_theorem, s.seconds_c6,
+              s.seconds_c78, s.seconds_c9, s.seconds_c1011, s.seconds_theorem);
+  md << "| claim | measured | paper constant | gap (orders of magnitude) |\n|---|---|---|---|\n";
+  const double m6 = 0.5 * log10_abs(s.c6.max_ratio2);
+  md << fmt("| 6 max N(z)/N(x) over %ld empty spheres through x in S0 (Voronoi vertices: %.4f; %ld random points of "
+            "Voronoi cells: %.4f) | %.4f | log10 c_T = %.2f | %.1f |\n",
+            s.c6.spheres, sqrt_d(s.c6.max_ratio2_circumcentres), s.c6.sampled, sqrt_d(s.c6.max_ratio2_sampled),
+            std::pow(10, m6), k.log10_cT, k.log10_cT - m6);
+  // Claims 7, 8: Del S, the exuded triangulation, and the max over the random ones.
+  const auto row78 = [&](const std::string& what, const Exact& r7, const Exact& r8, long cells) {
+    const double m7 = 0.5 * log10_abs(r7), m8 = 0.5 * log10_abs(r8);
+    md << fmt("| 7 max Z/L, %s (%ld cells) | %.4f | log10 rho1 = %.2f | %.1f |\n", what.c_str(), cells,
+              std::pow(10, m7), k.log10_rho1, k.log10_rho1 - m7);
+    md << fmt("| 8 max edge ratio in triangles, %s | %.4f | log10 C8 = %.2f | %.1f |\n", what.c_str(), std::pow(10, m8),
+              k.log10_C8, k.log10_C8 - m8);
+  };
+  Exact r7 = 0, r8 = 0;
+  long cells = 0;
+  int randoms = 0;
+  for (size_t i = 0; i < s.labels.size(); ++i) {
+    if (s.labels[i].rfind("random-", 0) == 0) {
+      r7 = std::max(r7, s.c7[i].max_ratio2);
+      r8 = std::max(r8, s.c8[i].max_ratio2);
+      cells += s.c7[i].items;
+      ++randoms;
+    } else {
+      row78(s.labels[i], s.c7[i].max_ratio2, s.c8[i].max_ratio2, s.c7[i].items);
+    }
+  }
+  if (randoms) row78("max over " + std::to_string(randoms) + " random assignments", r7, r8, cells);
+  const auto& c9 = s.c9;
+  md << fmt("| 9 min \\|pu\\|/\\|pq\\| at angle < 1/5/10 deg (%ld/%ld/%ld of %ld pairs, %d triangulations) | %.3f / "
+            "%.3f / %.3f | c9 = %.3f | %.2f (at 10 deg) |\n",
+            c9.pairs_below[0], c9.pairs_below[1], c9.pairs_below[2], c9.pairs, s.claim9_triangulations,
+            c9.min_ratio_below[0], c9.min_ratio_below[1], c9.min_ratio_below[2], c9.c9,
+            std::log10(c9.min_ratio_below[2]) - k.log10_c9);
+  md << fmt("| 9 smallest angle of any pair | %.2f deg | | |\n", c9.smallest_angle);
+  md << fmt("| 9 smallest angle with \\|pu\\|/\\|pq\\| < c9 | %.2f deg | log10 eta0 = %.2f (rad) | %.1f |\n",
+            c9.smallest_failing_angle, k.log10_eta0,
+            std::log10(c9.smallest_failing_angle * 3.14159265358979 / 180) - k.log10_eta0);
+  const auto& g = s.growth.stats.back();
+  const double nu = 0.5 * log10_abs(g.max_nu2);
+  md << fmt("| 10 max nu(p, G), G = every edge met (%ld edges) | %.3f | log10 log10 nu0 = %.2f | log10 log10 gap %.1f |\n",
+            g.edges, std::pow(10, nu), k.log10_log10_nu0, k.log10_log10_nu0 - std::log10(nu));
+  md << fmt("| 11 max degree of p in G (mean %.2f) | %ld | log10 log10 delta0 = %.2f | log10 log10 gap %.1f |\n",
+            g.mean_degree, g.max_degree, k.log10_log10_delta0,
+            k.log10_log10_delta0 - std::log10(std::log10(static_cast<double>(g.max_degree))));
+  const auto& th = s.theorem;
+  const double ms = 0.5 * log10_abs(th.min_sigma2_exuded), md_ = 0.5 * log10_abs(th.min_sigma2_delaunay);
+  md << fmt("| Sliver Theorem min sigma: Del S %.5f, exuded %.5f | %.5f | log10 -log10 sigma0 = %.2f | log10 log10 gap "
+            "%.1f |\n",
+            std::pow(10, md_), std::pow(10, ms), std::pow(10, ms), k.log10_neg_log10_sigma0,
+            k.log10_neg_log10_sigma0 - std::log10(-ms));
+  for (const auto& p : th.pigeonhole)
+    md << fmt("| pigeonhole sigma < %.2f: subintervals per p max %ld mean %.2f; \\|I(p)\\|/\\|W(p)\\| max %.3f mean "
+              "%.3f; fully covered %ld of %zu | | | |\n",
+              p.threshold, p.max_subintervals, p.mean_subintervals, p.max_covered_fraction, p.mean_covered_fraction,
+              p.fully_covered, s.points);
+
+  md << "\n### How good is G as an approximation of K (Claims 10, 11)\n\n"
+        "G grows stage by stage; every stage is a subgraph of K, so each value is a lower bound on K's. \"new\" is "
+        "the number of edges the stage adds.\n\n"
+        "| G | edges | new | mean degree | max degree | max nu | nu p99 |\n|---|---|---|---|---|---|---|\n";
+  long prev = 0;
+  for (size_t i = 0; i < s.growth.stats.size(); ++i) {
+    const auto& st = s.growth.stats[i];
+    md << fmt("| %s%s | %ld | %ld | %.2f | %ld | %.3f | %.3f |\n", i == 0 ? "Del S" : "", i == 0 ? "" : s.growth.stage[i].c_str(),
+              st.edges, st.edges - prev, st.mean_degree, st.max_degree, sqrt_d(st.max_nu2), quantile(st.nu, 0.99));
+    prev = st.edges;
+  }
+  md << "\n### Distributions of nu(p, G) and of the degree (every vertex of S0)\n\n"
+        "| | min | p10 | median | p90 | p99 | max |\n|---|---|---|---|---|---|---|\n";
+  const auto& first = s.growth.stats.front();
+  md << "| nu(p, Del S) |" << quantile_cells(first.nu, "%.3f") << "\n";
+  md << "| nu(p, G), full G |" << quantile_cells(g.nu, "%.3f") << "\n";
+  md << "| degree in Del S |" << quantile_cells(as_double(first.degree), "%.0f") << "\n";
+  md << "| degree in G, full G |" << quantile_cells(as_double(g.degree), "%.0f") << "\n";
+  if (o.plots) {
+    const std::string tag = tag_of(s);
+    const std::string a = "nu-cdf-" + tag + ".png", b = "degree-" + tag + ".png", c = "growth-" + tag + ".png";
+    rep.pngs.push_back({a, nu_plot(s)});
+    rep.pngs.push_back({b, degree_plot(s)});
+    rep.pngs.push_back({c, growth_plot(s)});
+    md << "\n![CDF of nu](" << o.plot_link << a << ") ![degree histogram](" << o.plot_link << b
+       << ")\n![growth of G](" << o.plot_link << c << ")\n\n" << a << ": CDF of nu(p, G), G = Del S and the full G; " << b
+       << ": histogram of the degree; " << c << ": mean and max degree of G after k random admissible assignments.\n";
+  }
+}
+
+void trend_table(std::ostringstream& md, const std::vector<const StudySummary*>& col, const EmpiricalOptions& o) {
+  const StudySummary& s0 = *col.front();
+  const PaperConstants k = paper_constants(s0.rho0, s0.omega0);
+  md << "\n### rho0 = " << dec(s0.rho0) << ", omega0 = " << dec(s0.omega0) << "\n\n| |";
+  for (const auto* s : col) md << " n ~ " << s->target << " |";
+  md << " paper |\n|---|";
+  for (size_t i = 0; i <= col.size(); ++i) md << "---|";
+  md << "\n";
+  const auto row = [&](const std::string& name, const std::function<std::string(const StudySummary&)>& f,
+                       const std::string& paper) {
+    md << "| " << name << " |";
+    for (const auto* s : col) md << " " << f(*s) << " |";
+    md << " " << paper << " |\n";
+  };
+  row("\\|S0\\| (n uniform)", [](const StudySummary& s) { return fmt("%zu (%zu)", s.points, s.uniform); }, "");
+  row("6 max N(z)/N(x)", [](const StudySummary& s) { return fmt("%.4f", sqrt_d(s.c6.max_ratio2)); },
+      fmt("10^%.2f", k.log10_cT));
+  row("6 at random points of Voronoi cells", [](const StudySummary& s) { return fmt("%.4f", sqrt_d(s.c6.max_ratio2_sampled)); }, "");
+  row("7 max Z/L, all triangulations", [](const StudySummary& s) { return fmt("%.4f", sqrt_d(s.max_c7)); },
+      fmt("10^%.2f", k.log10_rho1));
+  row("8 max edge ratio in triangles", [](const StudySummary& s) { return fmt("%.4f", sqrt_d(s.max_c8)); },
+      fmt("10^%.2f", k.log10_C8));
+  row("9 smallest angle of any pair (deg)", [](const StudySummary& s) { return fmt("%.2f", s.c9.smallest_angle); },
+      fmt("eta0 = 10^%.2f rad", k.log10_eta0));
+  row("9 smallest angle with \\|pu\\|/\\|pq\\| < c9 (deg)",
+      [](const StudySummary& s) { return fmt("%.2f", s.c9.smallest_failing_angle); }, "");
+  row("10 max nu(p, G)", [](const StudySummary& s) { return fmt("%.3f", sqrt_d(s.growth.stats.back().max_nu2)); },
+      fmt("10^10^%.2f", k.log10_log10_nu0));
+  row("10 nu(p, G) p99", [](const StudySummary& s) { return fmt("%.3f", quantile(s.growth.stats.back().nu, 0.99)); }, "");
+  row("11 max degree in G", [](const StudySummary& s) { return fmt("%ld", s.growth.stats.back().max_degree); },
+      fmt("10^10^%.2f", k.log10_log10_delta0));
+  row("11 mean degree in G", [](const StudySummary& s) { return fmt("%.2f", s.growth.stats.back().mean_degree); }, "");
+  row("11 new edges from the last random assignment",
+      [](const StudySummary& s) {
+        const auto& st = s.growth.stats;
+        for (size_t i = st.size(); i-- > 1;)
+          if (s.growth.stage[i].rfind("+random-", 0) == 0) return fmt("%ld", st[i].edges - st[i - 1].edges);
+        return std::string("-");
+      },
+      "");
+  row("min sigma, Del S", [](const StudySummary& s) { return fmt("%.5f", sqrt_d(s.theorem.min_sigma2_delaunay)); }, "");
+  row("Sliver Theorem: min sigma after exudation",
+      [](const StudySummary& s) { return fmt("%.5f", sqrt_d(s.theorem.min_sigma2_exuded)); },
+      fmt("10^-10^%.2f", k.log10_neg_log10_sigma0));
+  row("pigeonhole sigma < 0.05: max subintervals per p",
+      [](const StudySummary& s) { return fmt("%ld", s.theorem.pigeonhole[2].max_subintervals); }, "");
+  row("pigeonhole sigma < 0.05: vertices with W(p) fully covered",
+      [](const StudySummary& s) {
+        return fmt("%.2f%%", 100.0 * static_cast<double>(s.theorem.pigeonhole[2].fully_covered) /
+                                 static_cast<double>(s.points));
+      },
+      "");
+  if (o.timing) row("time (s)", [](const StudySummary& s) { return fmt("%.1f", s.seconds_total()); }, "");
+}
+
+}  // namespace
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const double r = std::ceil(q * static_cast<double>(v.size()));
+  const size_t rank = r < 1 ? 1 : std::min(v.size(), static_cast<size_t>(r));
+  return v[rank - 1];
+}
+
+StudySummary summarise_study(const TriangulationStudy& st, const EmpiricalOptions& o) {
+  StudySummary s;
+  s.rho0 = st.options.rho0;
+  s.omega0 = st.options.omega0;
+  s.target = st.options.target_points ? st.options.target_points : st.delaunay.points.size();
+  s.uniform = st.uniform_points;
+  s.points = st.delaunay.points.size();
+  s.max_radius_edge = st.max_radius_edge;
+  s.seconds_refinement = st.seconds_refinement;
+  s.seconds_weighted = st.seconds_weighted;
+  s.seconds_trajectories = st.seconds_trajectories;
+  auto t = std::chrono::steady_clock::now();
+  s.c6 = measure_claim6(st.delaunay, st.nn2, o.claim6_samples, o.seed);
+  s.seconds_c6 = seconds_since(t);
+  for (const auto& w : st.weighted) {
+    s.labels.push_back(w.label);
+    s.c7.push_back(measure_claim7(w.mesh));
+    s.c8.push_back(measure_claim8(w.mesh));
+    s.max_c7 = std::max(s.max_c7, s.c7.back().max_ratio2);
+    s.max_c8 = std::max(s.max_c8, s.c8.back().max_ratio2);
+  }
+  s.seconds_c78 = seconds_since(t);
+  const size_t t9 = std::min(st.weighted.size(), static_cast<size_t>(std::max(2, o.claim9_triangulations)));
+  s.claim9_triangulations = static_cast<int>(t9);
+  s.c9 = measure_claim9(std::vector<WeightedTriangulation>(st.weighted.begin(), st.weighted.begin() + t9), s.omega0);
+  s.seconds_c9 = seconds_since(t);
+  s.growth = measure_claims10_11(st);
+  s.seconds_c1011 = seconds_since(t);
+  s.theorem = measure_sliver_theorem(st, kThresholds);
+  s.seconds_theorem = seconds_since(t);
+  return s;
+}
+
+EmpiricalReport empirical_report(const EmpiricalOptions& o) {
+  EmpiricalReport rep;
+  std::set<size_t> ns(o.trend.begin(), o.trend.end());
+  ns.insert(o.n);
+  std::ostringstream md;
+  for (size_t n : ns)
+    for (const auto& [rho0, omega0] : o.configs) {
+      TriangulationStudyOptions so;
+      so.target_points = n;
+      so.seed = o.seed;
+      so.rho0 = rho0;
+      so.omega0 = omega0;
+      so.random_assignments = o.random_assignments;
+      so.trajectories = true;
+      const TriangulationStudy st = build_triangulation_study(so);
+      if (!st.ratio_reached)
+        throw std::runtime_error("empirical report: Ratio Property [" + dec(rho0) + "] not reached at n ~ " +
+                                 std::to_string(n));
+      rep.summaries.push_back(summarise_study(st, o));
+      if (n == o.n) section(md, rep.summaries.back(), o, rep);
+    }
+  if (ns.size() > 1) {
+    md << "\n## How each measured constant changes with n\n\nThe same configurations and seed at every n (|S0| about "
+          "n; the uniform set before refinement is chosen by a pilot refinement).\n";
+    for (const auto& [rho0, omega0] : o.configs) {
+      std::vector<const StudySummary*> col;
+      for (const auto& s : rep.summaries)
+        if (s.rho0 == rho0 && s.omega0 == omega0) col.push_back(&s);
+      trend_table(md, col, o);
+    }
+  }
+  rep.markdown = md.str();
+  return rep;
+}
+
+}  // namespace sliverkit::claims
