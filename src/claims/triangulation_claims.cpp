@@ -48,6 +48,48 @@ double safe_omega0_double(const Exact& omega0) {
   return w;
 }
 
+// ---- double filters with proven margins ------------------------------------------------
+// A vertex copy p + o as doubles: below 4 in magnitude (checked: in_range), each coordinate is
+// within half an ulp of 4 (4.4e-16) of the exact one, a coordinate difference within kDiff.
+constexpr double kDiff = 3e-15;
+using DPoint = Vec3<double>;
+DPoint dat(const PeriodicMesh& m, int v, const Offset& o) {
+  const auto& p = m.points[v];
+  return {p.x + o[0], p.y + o[1], p.z + o[2]};
+}
+/// Enclosure [lo, hi] of |a - b|^2: the three differences within kDiff, the squares and the
+/// sum adding at most 1e-15 relative (and |a - b| <= 6).
+bool in_range(const DPoint& a) { return std::abs(a.x) < 4 && std::abs(a.y) < 4 && std::abs(a.z) < 4; }
+std::pair<double, double> d2_bounds(const DPoint& a, const DPoint& b) {
+  if (!in_range(a) || !in_range(b)) return {0, kInf};  // outside the margin's premise: undecided
+  const double dx = a.x - b.x, dy = a.y - b.y, dz = a.z - b.z;
+  const double d2 = dx * dx + dy * dy + dz * dz;
+  const double err = 2 * kDiff * (std::abs(dx) + std::abs(dy) + std::abs(dz)) + 3 * kDiff * kDiff + 1e-15 * d2;
+  return {std::max(0.0, d2 - err), d2 + err};
+}
+/// Enclosure of sigma^2 = det^2 / (36 L^6) of a tetrahedron from its double corners: each
+/// entry of det's 3x3 matrix is within kDiff, so |det~ - det| <= 6 * 3 kDiff * lmax^2 (first
+/// order) + 12 eps lmax^3 (the evaluation) + lower order; taken with a factor 10 to spare.
+std::pair<double, double> sigma2_bounds(const std::array<DPoint, 4>& t) {
+  for (const auto& p : t)
+    if (!in_range(p)) return {0, kInf};
+  const DPoint a = t[1] - t[0], b = t[2] - t[0], c = t[3] - t[0];
+  const double det = geometry::dot(a, geometry::cross(b, c));
+  double lmax2 = 0, l2lo = kInf, l2hi = kInf;
+  for (int i = 0; i < 4; ++i)
+    for (int j = i + 1; j < 4; ++j) {
+      const auto [lo, hi] = d2_bounds(t[i], t[j]);
+      lmax2 = std::max(lmax2, hi);
+      l2lo = std::min(l2lo, lo);
+      l2hi = std::min(l2hi, hi);
+    }
+  const double lmax = std::sqrt(lmax2) * (1 + 1e-15);
+  const double err = 10 * (18 * kDiff * lmax2 + 12 * 2.3e-16 * lmax2 * lmax + 1e-20);
+  const double dlo = std::max(0.0, std::abs(det) - err), dhi = std::abs(det) + err;
+  if (!(l2lo > 0)) return {0, kInf};
+  return {dlo * dlo / (36 * l2hi * l2hi * l2hi) * (1 - 1e-12), dhi * dhi / (36 * l2lo * l2lo * l2lo) * (1 + 1e-12)};
+}
+
 /// Lower end of an enclosure as a double, rounded down.
 double lo_double(const constants::Interval& x) { return mpfr_get_d(x.lo(), MPFR_RNDD); }
 
@@ -213,21 +255,55 @@ Exact claim6_nz2(const EPoint& z, const PeriodicMesh& m, int x, const EdgeGraph&
 }
 
 Claim6Result measure_claim6(const PeriodicMesh& del, const std::vector<Exact>& nn2, int samples_per_vertex,
-                            std::uint64_t seed) {
+                            std::uint64_t seed, bool filtered) {
   Claim6Result r;
   const EdgeGraph g = graph_of(del);
+  // The double filter (filtered): every coordinate here is below 4 in magnitude (S0 in [0,1)^3,
+  // offsets -1..1, z within a Voronoi cell), so a squared distance from the rounded z to a
+  // rounded neighbour is within kDelta of the exact one (error ~1e-14; kDelta is 100x that).
+  // N(z)^2 is the exact minimum over the neighbours within 2 kDelta of the double minimum, and a
+  // ratio is decided exactly unless its upper bound is below the running maximum of its kind.
+  constexpr double kDelta = 1e-12, kRel = 1e-12;
+  std::vector<double> nn2d(nn2.size());
+  for (size_t i = 0; i < nn2.size(); ++i) nn2d[i] = nn2[i].get_d() * (1 - kRel);
+  Exact* maxima[3] = {&r.max_ratio2_circumcentres, &r.max_ratio2_midpoints, &r.max_ratio2_sampled};
+  double maxima_d[3] = {0, 0, 0};
+  std::vector<double> d2;
   for_each_claim6_centre(del, samples_per_vertex, seed, [&](int x, const EPoint& z, CentreKind kind) {
-    const Exact ratio2 = nz2(z, del, x, Offset{0, 0, 0}, g) / nn2[x];
+    const int k = static_cast<int>(kind);
     ++r.spheres;
-    if (ratio2 > r.max_ratio2) r.max_ratio2 = ratio2;
-    if (kind == CentreKind::voronoi_vertex) {
-      ++r.circumspheres;
-      if (ratio2 > r.max_ratio2_circumcentres) r.max_ratio2_circumcentres = ratio2;
-    } else if (kind == CentreKind::sampled) {
-      ++r.sampled;
-      if (ratio2 > r.max_ratio2_sampled) r.max_ratio2_sampled = ratio2;
+    if (kind == CentreKind::voronoi_vertex) ++r.circumspheres;
+    if (kind == CentreKind::sampled) ++r.sampled;
+    Exact nz = -1;
+    if (filtered) {
+      const double zx = z.x.get_d(), zy = z.y.get_d(), zz = z.z.get_d();
+      if (!(std::abs(zx) < 4 && std::abs(zy) < 4 && std::abs(zz) < 4))
+        throw std::logic_error("measure_claim6: centre outside the filter's range");
+      d2.clear();
+      double lo = kInf;
+      for (const auto& e : g[x]) {
+        const auto& q = del.points[e.q];
+        const double dx = zx - (q.x + e.o[0]), dy = zy - (q.y + e.o[1]), dz = zz - (q.z + e.o[2]);
+        d2.push_back(dx * dx + dy * dy + dz * dz);
+        lo = std::min(lo, d2.back());
+      }
+      if ((lo + kDelta) / nn2d[x] < maxima_d[k] * (1 - kRel)) return;  // below this kind's maximum
+      for (size_t i = 0; i < d2.size(); ++i) {
+        if (d2[i] > lo + 2 * kDelta) continue;
+        const Exact e2 = geometry::squared_distance(z, at(del, g[x][i].q, g[x][i].o));
+        if (nz < 0 || e2 < nz) nz = e2;
+      }
+    } else {
+      nz = nz2(z, del, x, Offset{0, 0, 0}, g);
+    }
+    const Exact ratio2 = nz / nn2[x];
+    if (ratio2 > *maxima[k]) {
+      *maxima[k] = ratio2;
+      maxima_d[k] = ratio2.get_d();
     }
   });
+  for (const Exact* m : maxima)
+    if (*m > r.max_ratio2) r.max_ratio2 = *m;
   return r;
 }
 
@@ -257,14 +333,44 @@ RatioMax measure_claim7(const PeriodicMesh& m) {
   return r;
 }
 
-RatioMax measure_claim8(const PeriodicMesh& m) {
+RatioMax measure_claim8(const PeriodicMesh& m, bool filtered) {
   RatioMax r;
+  double max_d = 0;  // a lower bound on r.max_ratio2
   for (size_t ci = 0; ci < m.cells.size(); ++ci) {
-    const auto t = m.exact_tetrahedron(m.cells[ci]);
+    const auto& cell = m.cells[ci];
+    bool skip[4] = {false, false, false, false};
+    if (filtered) {
+      // A triangle whose upper bound (longest / shortest)^2 is below the running maximum cannot
+      // change it (nor the worst index, the first attaining the maximum).
+      std::array<DPoint, 4> d;
+      for (int i = 0; i < 4; ++i) d[i] = dat(m, cell.vertex[i], cell.offset[i]);
+      std::pair<double, double> b[4][4];
+      for (int i = 0; i < 4; ++i)
+        for (int j = i + 1; j < 4; ++j) b[i][j] = b[j][i] = d2_bounds(d[i], d[j]);
+      int skipped = 0;
+      for (int f = 0; f < 4; ++f) {
+        double hi = 0, lo = kInf;
+        for (int i = 0; i < 4; ++i)
+          for (int j = i + 1; j < 4; ++j)
+            if (i != f && j != f) {
+              hi = std::max(hi, b[i][j].second);
+              lo = std::min(lo, b[i][j].first);
+            }
+        skip[f] = r.worst >= 0 && lo > 0 && hi / lo * (1 + 1e-15) < max_d;
+        skipped += skip[f];
+      }
+      if (skipped == 4) {
+        r.items += 4;
+        continue;
+      }
+    }
+    const auto t = m.exact_tetrahedron(cell);
     Exact e2[4][4];
     for (int i = 0; i < 4; ++i)
       for (int j = i + 1; j < 4; ++j) e2[i][j] = e2[j][i] = geometry::squared_distance(t[i], t[j]);
     for (int f = 0; f < 4; ++f) {
+      ++r.items;
+      if (skip[f]) continue;
       int a[3], k = 0;
       for (int i = 0; i < 4; ++i)
         if (i != f) a[k++] = i;
@@ -275,10 +381,10 @@ RatioMax measure_claim8(const PeriodicMesh& m) {
         if (*e > hi) hi = *e;
       }
       const Exact ratio2 = hi / lo;
-      ++r.items;
       if (r.worst < 0 || ratio2 > r.max_ratio2) {
         r.max_ratio2 = ratio2;
         r.worst = static_cast<int>(ci);
+        max_d = ratio2.get_d() * (1 - 1e-15);
       }
     }
   }
@@ -423,12 +529,27 @@ Exact sigma2(const std::array<EPoint, 4>& t) {
 }
 
 std::pair<long, Exact> covered_by_slivers(const exudation::PumpTrajectory<Exact>& tr, const PeriodicMesh& m,
-                                          const Exact& threshold2) {
+                                          const Exact& threshold2, bool filtered) {
   std::vector<std::pair<Exact, Exact>> iv;
+  const double th2 = threshold2.get_d();
   for (const auto& l : tr.lifetimes) {
-    std::array<EPoint, 4> t;
-    for (int i = 0; i < 4; ++i) t[i] = at(m, l.cone[i].v, l.cone[i].o);
-    if (!(sigma2(t) < threshold2)) continue;
+    bool below;
+    std::optional<bool> decided;
+    if (filtered) {
+      std::array<DPoint, 4> d;
+      for (int i = 0; i < 4; ++i) d[i] = dat(m, l.cone[i].v, l.cone[i].o);
+      const auto [lo, hi] = sigma2_bounds(d);
+      if (hi < th2 * (1 - 1e-15)) decided = true;
+      else if (lo > th2 * (1 + 1e-15)) decided = false;
+    }
+    if (decided) {
+      below = *decided;
+    } else {
+      std::array<EPoint, 4> t;
+      for (int i = 0; i < 4; ++i) t[i] = at(m, l.cone[i].v, l.cone[i].o);
+      below = sigma2(t) < threshold2;
+    }
+    if (!below) continue;
     const Exact lo = l.from < 0 ? Exact(0) : l.from;
     const Exact hi = l.to > tr.t_max ? tr.t_max : l.to;
     if (lo < hi) iv.emplace_back(lo, hi);
@@ -448,12 +569,25 @@ std::pair<long, Exact> covered_by_slivers(const exudation::PumpTrajectory<Exact>
   return {static_cast<long>(iv.size()), sgn(tr.t_max) > 0 ? Exact(covered / tr.t_max) : Exact(0)};
 }
 
-SliverTheoremResult measure_sliver_theorem(const TriangulationStudy& st, const std::vector<double>& thresholds) {
+SliverTheoremResult measure_sliver_theorem(const TriangulationStudy& st, const std::vector<double>& thresholds,
+                                           bool filtered) {
   SliverTheoremResult r;
-  const auto min_sigma2 = [](const PeriodicMesh& m) {
+  const auto min_sigma2 = [filtered](const PeriodicMesh& m) {
+    // Exact only for the cells whose lower bound does not exceed the least upper bound.
+    std::vector<double> lo(m.cells.size(), 0);
+    double least_hi = kInf;
+    if (filtered)
+      for (size_t ci = 0; ci < m.cells.size(); ++ci) {
+        std::array<DPoint, 4> d;
+        for (int i = 0; i < 4; ++i) d[i] = dat(m, m.cells[ci].vertex[i], m.cells[ci].offset[i]);
+        const auto b = sigma2_bounds(d);
+        lo[ci] = b.first;
+        least_hi = std::min(least_hi, b.second);
+      }
     Exact best = -1;
-    for (const auto& c : m.cells) {
-      const Exact s2 = sigma2(m.exact_tetrahedron(c));
+    for (size_t ci = 0; ci < m.cells.size(); ++ci) {
+      if (lo[ci] > least_hi) continue;
+      const Exact s2 = sigma2(m.exact_tetrahedron(m.cells[ci]));
       if (best < 0 || s2 < best) best = s2;
     }
     return best;
@@ -466,7 +600,7 @@ SliverTheoremResult measure_sliver_theorem(const TriangulationStudy& st, const s
     const Exact th2 = Exact(th) * Exact(th);
     double sum_n = 0, sum_f = 0;
     for (const auto& tr : st.trajectories) {
-      const auto [count, frac] = covered_by_slivers(tr, st.delaunay, th2);
+      const auto [count, frac] = covered_by_slivers(tr, st.delaunay, th2, filtered);
       ps.max_subintervals = std::max(ps.max_subintervals, count);
       sum_n += static_cast<double>(count);
       const double f = frac.get_d();

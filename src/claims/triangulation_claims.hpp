@@ -83,6 +83,7 @@ struct Claim6Result {
   Exact max_ratio2_circumcentres = 0;
   long sampled = 0;            ///< of which z a seeded random point of the Voronoi cell of x
   Exact max_ratio2_sampled = 0;
+  Exact max_ratio2_midpoints = 0;  ///< z the midpoint of x and one of its Voronoi vertices
 };
 /// The centre z of an empty sphere through x (x a vertex of S0 at offset 0, z in x's frame).
 enum class CentreKind { voronoi_vertex, midpoint, sampled };
@@ -99,9 +100,11 @@ void for_each_claim6_centre(const PeriodicMesh& delaunay, int samples_per_vertex
 /// second-nearest point of S to z is a Delaunay neighbour of x).  neighbours = graph of Del S.
 Exact claim6_nz2(const geometry::Vec3<Exact>& z, const PeriodicMesh& delaunay, int x,
                  const EdgeGraph& neighbours);
-/// max N(z)/N(x) over the centres above; N(x)^2 = nn2[x].
+/// max N(z)/N(x) over the centres above; N(x)^2 = nn2[x].  Every maximum is exact; with
+/// filtered, a double filter with a proven error margin skips the exact work for the centres
+/// that cannot reach the running maximum (the result is the same: tested against !filtered).
 Claim6Result measure_claim6(const PeriodicMesh& delaunay, const std::vector<Exact>& nn2, int samples_per_vertex = 0,
-                            std::uint64_t seed = 1);
+                            std::uint64_t seed = 1, bool filtered = true);
 
 // ---- Claim 7: Z/L <= rho1 over the cells of Del S^ ----------------------------------------
 
@@ -118,7 +121,9 @@ RatioMax measure_claim7(const PeriodicMesh& weighted);
 
 /// max (longest / shortest edge)^2 over the triangles (cell facets) of the triangulation:
 /// any two edges of a triangle share a vertex, so this is max |p - r|^2 / |p - q|^2.
-RatioMax measure_claim8(const PeriodicMesh& weighted);
+/// filtered: triangles whose double upper bound (proven margin) is below the running maximum
+/// are skipped; the result is the same (tested against !filtered).
+RatioMax measure_claim8(const PeriodicMesh& weighted, bool filtered = true);
 
 // ---- Claim 9: small angle between pq in T1 and pu in T2 implies |p - u| >= c9 |p - q| -------
 
@@ -174,10 +179,13 @@ struct SliverTheoremResult {
 };
 /// min sigma before and after exudation; per vertex, the subintervals (lifetimes of star cells
 /// with sigma < threshold) met during its sweep and the covered part I(p) of W(p).
-SliverTheoremResult measure_sliver_theorem(const TriangulationStudy& study, const std::vector<double>& thresholds);
+/// filtered: sigma^2 is first enclosed in doubles (proven margin) and computed exactly only when
+/// the enclosure does not decide (same result, tested against !filtered).
+SliverTheoremResult measure_sliver_theorem(const TriangulationStudy& study, const std::vector<double>& thresholds,
+                                           bool filtered = true);
 /// |I(p)| / |W(p)| and the number of sliver subintervals of one trajectory (exact union).
 std::pair<long, Exact> covered_by_slivers(const exudation::PumpTrajectory<Exact>& tr, const PeriodicMesh& mesh,
-                                          const Exact& threshold2);
+                                          const Exact& threshold2, bool filtered = true);
 /// sigma^2 = 36 V^2 / L^6 ... = (6V)^2 / (36 L^6), exact; 0 for a flat tetrahedron.
 Exact sigma2(const std::array<geometry::Vec3<Exact>, 4>& t);
 

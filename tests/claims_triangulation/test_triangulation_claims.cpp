@@ -4,6 +4,7 @@
 // and each respects the paper's constant (they are astronomically loose: a failure here is
 // a bug, or a real counterexample to the paper).
 #include "claims/claim_check.hpp"
+#include "claims/empirical_report.hpp"
 #include "claims/runner.hpp"
 #include "claims/triangulation_claims.hpp"
 #include "geometry/orthosphere.hpp"
@@ -340,4 +341,55 @@ TEST_CASE("Claim 6: random points of Voronoi cells are in Vor(x), N(z) agrees wi
   for (const auto& [x, z] : a) all_max = std::max(all_max, Exact(claim6_nz2(z, m, x, g) / s.nn2[x]));
   CHECK(r.max_ratio2_sampled == all_max);
   CHECK(r.max_ratio2_sampled >= brute_max);
+}
+
+TEST_CASE("the double filters change nothing: Claims 6, 8 and the Sliver Theorem filtered = exact",
+          "[claims_triangulation][filters]") {
+  const auto& s = tiny_study();
+  const std::uint64_t seed = sliverkit::testing::test_seed("claims_triangulation filters", 5);
+  const auto f6 = measure_claim6(s.delaunay, s.nn2, 2, seed, true);
+  const auto e6 = measure_claim6(s.delaunay, s.nn2, 2, seed, false);
+  CHECK(f6.spheres == e6.spheres);
+  CHECK(f6.max_ratio2 == e6.max_ratio2);
+  CHECK(f6.max_ratio2_circumcentres == e6.max_ratio2_circumcentres);
+  CHECK(f6.max_ratio2_midpoints == e6.max_ratio2_midpoints);
+  CHECK(f6.max_ratio2_sampled == e6.max_ratio2_sampled);
+  CHECK(e6.max_ratio2_midpoints > 0);
+  for (const auto& t : s.weighted) {
+    INFO(t.label);
+    const auto f8 = measure_claim8(t.mesh, true), e8 = measure_claim8(t.mesh, false);
+    CHECK(f8.items == e8.items);
+    CHECK(f8.max_ratio2 == e8.max_ratio2);
+    CHECK(f8.worst == e8.worst);
+  }
+  // Thresholds at and around the measured sigmas of real cells, so the filter must defer to
+  // exact arithmetic for some lifetimes.
+  const auto ft = measure_sliver_theorem(s, {0.01, 0.05, 0.1}, true);
+  const auto et = measure_sliver_theorem(s, {0.01, 0.05, 0.1}, false);
+  CHECK(ft.min_sigma2_delaunay == et.min_sigma2_delaunay);
+  CHECK(ft.min_sigma2_exuded == et.min_sigma2_exuded);
+  REQUIRE(ft.pigeonhole.size() == et.pigeonhole.size());
+  for (size_t i = 0; i < ft.pigeonhole.size(); ++i) {
+    CHECK(ft.pigeonhole[i].max_subintervals == et.pigeonhole[i].max_subintervals);
+    CHECK(ft.pigeonhole[i].mean_covered_fraction == et.pigeonhole[i].mean_covered_fraction);
+    CHECK(ft.pigeonhole[i].fully_covered == et.pigeonhole[i].fully_covered);
+  }
+  // A threshold equal to one lifetime's exact sigma: only the exact path decides "< threshold".
+  const auto& tr = s.trajectories[0];
+  REQUIRE(!tr.lifetimes.empty());
+  std::array<Vec3<Exact>, 4> t;
+  for (int i = 0; i < 4; ++i) t[i] = pt(s.delaunay, tr.lifetimes[0].cone[i].v, tr.lifetimes[0].cone[i].o);
+  const Exact th2 = sigma2(t);
+  CHECK(covered_by_slivers(tr, s.delaunay, th2, true) == covered_by_slivers(tr, s.delaunay, th2, false));
+}
+
+TEST_CASE("quantile: nearest rank", "[claims_triangulation][report]") {
+  const std::vector<double> v = {5, 1, 4, 2, 3};
+  CHECK(quantile(v, 0) == 1);
+  CHECK(quantile(v, 0.2) == 1);
+  CHECK(quantile(v, 0.21) == 2);
+  CHECK(quantile(v, 0.5) == 3);
+  CHECK(quantile(v, 0.99) == 5);
+  CHECK(quantile(v, 1) == 5);
+  CHECK(quantile({}, 0.5) == 0);
 }
