@@ -123,7 +123,8 @@ TriangulationStudy build_triangulation_study(const TriangulationStudyOptions& o)
     pointsets::GeneratorOptions g;
     g.n = n;
     g.seed = o.seed;
-    ro.max_points = o.max_points ? o.max_points : 20 * n + 200;
+    // Refining a uniform set to rho0 = 1 multiplies it by about 20: the cap leaves room.
+    ro.max_points = o.max_points ? o.max_points : (o.target_points ? 50 * n + 1000 : 20 * n + 200);
     return triangulation::refine_to_ratio(pointsets::generate_points(g), ro);
   };
   size_t n = o.n;
@@ -309,10 +310,39 @@ Claim6Result measure_claim6(const PeriodicMesh& del, const std::vector<Exact>& n
 
 // ---- Claims 7, 8 -------------------------------------------------------------------------
 
-RatioMax measure_claim7(const PeriodicMesh& m) {
+RatioMax measure_claim7(const PeriodicMesh& m, bool filtered) {
+  using geometry::Interval;
   RatioMax r;
+  double max_lo = 0;  // a lower bound on r.max_ratio2
   for (size_t ci = 0; ci < m.cells.size(); ++ci) {
     const auto& c = m.cells[ci];
+    if (filtered && r.worst >= 0) {
+      // The same orthosphere in interval arithmetic (outward rounding, an enclosure): a cell
+      // whose upper bound of Z^2 / L^2 is below the running maximum cannot change it.
+      std::array<geometry::WeightedPoint<Interval>, 4> wi;
+      for (int i = 0; i < 4; ++i) {
+        const auto& p = m.points[c.vertex[i]];
+        const auto& o = c.offset[i];
+        wi[i] = {{Interval(p.x) + Interval(o[0]), Interval(p.y) + Interval(o[1]), Interval(p.z) + Interval(o[2])},
+                 Interval(m.weights.empty() ? 0.0 : m.weights[c.vertex[i]])};
+      }
+      auto os = geometry::orthosphere(wi[0], wi[1], wi[2], wi[3]);
+      if (os) {
+        double l2_lo = kInf;
+        for (int i = 0; i < 4; ++i)
+          for (int j = i + 1; j < 4; ++j) {
+            const Interval d2 = geometry::squared_distance(wi[i].point, wi[j].point);
+            l2_lo = std::min(l2_lo, d2.inf());
+          }
+        if (l2_lo > 0 && os->weight.sup() >= 0) {
+          const Interval bound = Interval(os->weight.sup()) / Interval(l2_lo);
+          if (bound.sup() < max_lo) {
+            ++r.items;
+            continue;
+          }
+        }
+      }
+    }
     std::array<WPoint, 4> w;
     for (int i = 0; i < 4; ++i) w[i] = wat(m, c.vertex[i], c.offset[i]);
     auto os = geometry::orthosphere(w[0], w[1], w[2], w[3]);
@@ -328,6 +358,7 @@ RatioMax measure_claim7(const PeriodicMesh& m) {
     if (r.worst < 0 || ratio2 > r.max_ratio2) {
       r.max_ratio2 = ratio2;
       r.worst = static_cast<int>(ci);
+      max_lo = geometry::Convert<Interval>::from(ratio2).inf();
     }
   }
   return r;

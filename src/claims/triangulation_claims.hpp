@@ -115,7 +115,9 @@ struct RatioMax {
 };
 /// max (Z/L)^2 over the cells of a weighted Delaunay triangulation: Z^2 the orthosphere's
 /// squared radius (of the four weighted vertices), L the shortest edge.
-RatioMax measure_claim7(const PeriodicMesh& weighted);
+/// filtered: cells whose interval upper bound of (Z/L)^2 is below the running maximum are
+/// skipped; the result is the same (tested against !filtered).
+RatioMax measure_claim7(const PeriodicMesh& weighted, bool filtered = true);
 
 // ---- Claim 8: |p - r| <= C8 |p - q| for triangles pqr of Del S^ -----------------------------
 

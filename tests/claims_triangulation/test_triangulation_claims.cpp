@@ -343,7 +343,7 @@ TEST_CASE("Claim 6: random points of Voronoi cells are in Vor(x), N(z) agrees wi
   CHECK(r.max_ratio2_sampled >= brute_max);
 }
 
-TEST_CASE("the double filters change nothing: Claims 6, 8 and the Sliver Theorem filtered = exact",
+TEST_CASE("the double and interval filters change nothing: Claims 6, 7, 8 and the Sliver Theorem filtered = exact",
           "[claims_triangulation][filters]") {
   const auto& s = tiny_study();
   const std::uint64_t seed = sliverkit::testing::test_seed("claims_triangulation filters", 5);
@@ -357,6 +357,10 @@ TEST_CASE("the double filters change nothing: Claims 6, 8 and the Sliver Theorem
   CHECK(e6.max_ratio2_midpoints > 0);
   for (const auto& t : s.weighted) {
     INFO(t.label);
+    const auto f7 = measure_claim7(t.mesh, true), e7 = measure_claim7(t.mesh, false);
+    CHECK(f7.items == e7.items);
+    CHECK(f7.max_ratio2 == e7.max_ratio2);
+    CHECK(f7.worst == e7.worst);
     const auto f8 = measure_claim8(t.mesh, true), e8 = measure_claim8(t.mesh, false);
     CHECK(f8.items == e8.items);
     CHECK(f8.max_ratio2 == e8.max_ratio2);
