@@ -65,5 +65,29 @@ cmp -s "$tmp/a" "$tmp/c" && { echo "FAIL: different seeds, same output"; fail=1;
 "$bin" claims --claim 2 --samples 10 --out "$tmp/file" >"$tmp/stdout"
 cmp -s "$tmp/file" "$tmp/stdout" || { echo "FAIL: --out differs from stdout"; fail=1; }
 
+# --empirical (issue 7): bad sizes are errors; a small report is a function of the options
+# (same bytes twice, PNGs included), has the table, the growth of G, the distributions, and
+# links every PNG it writes.
+expect_error "empirical table-n too small" --empirical --table-n 5
+expect_error "empirical malformed trend" --empirical --table-n 300 --trend abc
+expect_error "empirical non-integer trend" --empirical --table-n 300 --trend 300.5
+expect_error "empirical assignments 0" --empirical --table-n 300 --assignments 0
+for k in 1 2; do
+  "$bin" claims --empirical --table-n 300 --rho0 2 --omega0 0.45 --assignments 2 --seed 3 --plots "$tmp/pl" \
+    --out "$tmp/emp$k.md" >"$tmp/emp$k.stdout" || { echo "FAIL: --empirical exit $?"; fail=1; }
+  mkdir -p "$tmp/pl$k" && cp "$tmp"/pl/*.png "$tmp/pl$k/" 2>/dev/null
+done
+cmp -s "$tmp/emp1.md" "$tmp/emp2.md" || { echo "FAIL: --empirical, same seed, different markdown"; fail=1; }
+cmp -s "$tmp/emp1.md" "$tmp/emp1.stdout" || { echo "FAIL: --empirical --out differs from stdout"; fail=1; }
+for png in nu-cdf-rho2-omega0.45.png degree-rho2-omega0.45.png growth-rho2-omega0.45.png; do
+  [ "$(head -c 4 "$tmp/pl1/$png" | od -An -c | tr -d ' ')" = "211PNG" ] || { echo "FAIL: $png is not a PNG"; fail=1; }
+  cmp -s "$tmp/pl1/$png" "$tmp/pl2/$png" || { echo "FAIL: $png differs between runs"; fail=1; }
+  grep -qF "(pl/$png)" "$tmp/emp1.md" || { echo "FAIL: $png not linked from the markdown"; fail=1; }
+done
+for want in '^| claim ' '^| 6 max N(z)/N(x)' '^| 11 max degree' '^### How good is G' '^| nu(p, G), full G' \
+            '^| +random-2 ' '^| +trajectories '; do
+  grep -q -- "$want" "$tmp/emp1.md" || { echo "FAIL: --empirical output lacks $want"; fail=1; }
+done
+
 [ "$fail" -eq 0 ] && echo "cli_claims: all checks passed"
 exit "$fail"
