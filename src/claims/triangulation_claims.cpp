@@ -130,17 +130,28 @@ TriangulationStudy build_triangulation_study(const TriangulationStudyOptions& o)
   size_t n = o.n;
   auto ref = [&] {
     if (o.target_points == 0) return refine(n);
-    // Rescale n by target / |S0| (the growth under refinement is not linear in n) until
-    // |S0| is within 15% of the target, at most three times after the pilot.
+    // Rescale n by target / |S0| until |S0| is within 15% of the target, at most three times
+    // after the pilot; |S0| is not monotone in n (refinement is chaotic), so the closest of
+    // the sets tried is kept.
     n = std::max<size_t>(100, o.target_points / 30);
     auto r = refine(n);
-    for (int k = 0; k < 3 && r.reached; ++k) {
+    auto off = [&](const triangulation::RefinementResult& x) {
+      return x.reached ? std::abs(static_cast<double>(x.points.size()) / static_cast<double>(o.target_points) - 1)
+                       : kInf;
+    };
+    size_t best_n = n;
+    auto best = r;
+    for (int k = 0; k < 3 && r.reached && off(best) > 0.15; ++k) {
       const double f = static_cast<double>(o.target_points) / static_cast<double>(r.points.size());
-      if (std::abs(f - 1) <= 0.15) break;
       n = std::max<size_t>(50, static_cast<size_t>(std::llround(static_cast<double>(n) * f)));
       r = refine(n);
+      if (off(r) < off(best)) {
+        best = r;
+        best_n = n;
+      }
     }
-    return r;
+    n = best_n;
+    return best;
   }();
   s.uniform_points = n;
   s.ratio_reached = ref.reached;

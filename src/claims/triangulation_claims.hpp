@@ -32,7 +32,7 @@ struct TriangulationStudyOptions {
   size_t max_points = 0;       ///< refinement cap (0: 20 n + 200)
   /// If > 0, n is chosen so that |S0| after refinement is about target_points: starting from
   /// max(100, target/30) uniform points (same seed), n is rescaled by target / |S0| until |S0|
-  /// is within 15% of the target (at most three rescalings).
+  /// is within 15% of the target (at most three rescalings; the closest set tried is kept).
   size_t target_points = 0;
 };
 
