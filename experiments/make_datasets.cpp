@@ -16,6 +16,12 @@
 //       verifies surfaces (any format CGAL reads: OFF, PLY, STL, OBJ) and prints the report.
 //   make_datasets list
 //       the data sets, one a line: name, source, target vertices.
+//   make_datasets remesh IN OUT TARGET
+//       isotropic remeshing (as build does: 10 iterations, 3 relaxation steps) of a verified
+//       surface IN to about TARGET vertices, written to OUT (verify it with check).
+//   make_datasets skin W FILE
+//       the raw Permutahedron skin surface (squared radius W, shrink 0.5, subdivided once,
+//       canonical order; its triangles are poor); build runs this in a fresh process.
 //
 // Report line (one per surface, key=value, stdout):
 //   file=... vertices=V triangles=T components=1 genus=g volume=... area=...
@@ -74,11 +80,16 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <random>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 namespace {
 
@@ -577,22 +588,33 @@ Mesh cube_jittered(const Mesh& good, double h, std::string& log) {
   return m;
 }
 
-/// ToothA from ToothB: the same vertex count and connectivity, a poorer triangulation.  Every
-/// vertex moves in its tangent plane (vertex normal from PMP) by amplitude * (local mean edge
-/// length) * u in a direction at angle 2 pi u' (u, u' from std::mt19937_64(seed)), then onto the
-/// closest point of the surface being remeshed (AABB tree).  If the result is not a valid
-/// surface (a folded, degenerate or self-intersecting triangle), the amplitude is halved (at most 4 times).
+/// ToothA from ToothB: the same vertex count and connectivity, a poorer triangulation.  Vertex
+/// after vertex (in index order, std::mt19937_64(seed)): a move in the tangent plane (vertex
+/// normal from PMP) by amplitude * (mean length of the incident edges) * u in the direction at
+/// angle 2 pi u', onto the closest point of the surface being remeshed (AABB tree); the move is
+/// halved (twice at most, else the vertex stays) while one of its incident triangles would
+/// tilt by more than 60 degrees from its ToothB normal, become degenerate or get r/l > 3.5
+/// (the paper's ToothA has max r/l 3.40).  If the result is
+/// still not a valid surface (a self-intersection), the amplitude is halved (at most 4 times).
 Mesh jittered(const Mesh& good, const Mesh& surface, double amplitude, std::uint64_t seed,
               std::string& log) {
   using Primitive = CGAL::AABB_face_graph_triangle_primitive<Mesh>;
   using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
   Tree tree(faces(surface).first, faces(surface).second, surface);
   tree.accelerate_distance_queries();
+  auto face_ok = [&](const Mesh& m, face_descriptor f) {
+    const Vector a = PMP::compute_face_normal(f, good);
+    halfedge_descriptor h = halfedge(f, m);
+    const Point &p = m.point(source(h, m)), &q = m.point(target(h, m)), &r = m.point(target(next(h, m), m));
+    if (CGAL::collinear(p, q, r)) return false;
+    const Vector n = CGAL::cross_product(q - p, r - p);
+    return a * n > 0.5 * std::sqrt(n.squared_length())  // a is a unit vector
+           && triangle_quality(p, q, r).first <= 3.5;
+  };
   for (int attempt = 0; attempt < 5; ++attempt, amplitude /= 2) {
     Mesh m = good;
     std::mt19937_64 rng(seed);
-    std::vector<Point> moved;
-    moved.reserve(m.number_of_vertices());
+    std::size_t shortened = 0, kept = 0;
     for (vertex_descriptor v : vertices(m)) {
       const Vector n = PMP::compute_vertex_normal(v, m);
       // a tangent basis (t1, t2) of n
@@ -608,11 +630,21 @@ Mesh jittered(const Mesh& good, const Mesh& surface, double amplitude, std::uint
       }
       mean /= deg;
       const double r = amplitude * mean * unit(rng), phi = 2 * M_PI * unit(rng);
-      const Point q = m.point(v) + r * (std::cos(phi) * t1 + std::sin(phi) * t2);
-      moved.push_back(tree.closest_point(q));
+      const Point p0 = m.point(v);
+      bool ok = false;
+      for (int tries = 0; tries < 3 && !ok; ++tries) {
+        const double f = std::ldexp(1.0, -tries);
+        m.point(v) = tree.closest_point(p0 + f * r * (std::cos(phi) * t1 + std::sin(phi) * t2));
+        ok = true;
+        for (face_descriptor g : CGAL::faces_around_target(halfedge(v, m), m))
+          if (g != Mesh::null_face() && !face_ok(m, g)) ok = false;
+        if (ok && tries > 0) ++shortened;
+      }
+      if (!ok) {
+        m.point(v) = p0;
+        ++kept;
+      }
     }
-    std::size_t k = 0;
-    for (vertex_descriptor v : vertices(m)) m.point(v) = moved[k++];
     if (!same_orientation(good, m)) continue;
     try {
       verify(m, "jittered");
@@ -620,7 +652,8 @@ Mesh jittered(const Mesh& good, const Mesh& surface, double amplitude, std::uint
       continue;
     }
     log = "tangential jitter amplitude " + fmt(amplitude) + " x local mean edge length (seed " +
-          std::to_string(seed) + "), projected onto the surface";
+          std::to_string(seed) + "), projected onto the surface; " + std::to_string(shortened) +
+          " moves shortened, " + std::to_string(kept) + " vertices kept in place";
     return m;
   }
   throw std::runtime_error("jittered: no valid surface after 5 attempts");
@@ -671,6 +704,27 @@ struct Built {
   Mesh mesh;
 };
 
+/// The raw skin surface computed by a fresh process (`make_datasets skin W FILE`) and read back.
+/// In one long process the remeshed skin varied with what had been built before it (the same
+/// command with another --out gave other bytes); a fresh process followed by remeshing the file
+/// is reproducible (checked: same bytes with different earlier allocations).
+Mesh skin_in_fresh_process(double weight, const std::string& out) {
+  const std::string file = out + "/.skin-" + fmt(weight) + ".off";
+  const std::string w = fmt(weight, 17);
+  char self[] = "/proc/self/exe";
+  std::vector<char*> args = {self, const_cast<char*>("skin"), const_cast<char*>(w.c_str()),
+                             const_cast<char*>(file.c_str()), nullptr};
+  pid_t pid = 0;
+  if (posix_spawn(&pid, self, nullptr, nullptr, args.data(), environ) != 0)
+    throw std::runtime_error("cannot start the skin surface process");
+  int st = 0;
+  if (waitpid(pid, &st, 0) != pid || !WIFEXITED(st) || WEXITSTATUS(st) != 0)
+    throw std::runtime_error("the skin surface process failed");
+  Mesh m = read_surface_strict(file);
+  std::remove(file.c_str());
+  return m;
+}
+
 struct SkinParams {
   double weight = 1.44, shrink = 0.5;
 };
@@ -709,7 +763,7 @@ int cmd_build(const std::string& out, const std::string& data, const std::vector
       if (s.source.rfind("skin:", 0) == 0) {
         SkinParams skin;
         skin.weight = std::stod(s.source.substr(5));
-        if (!skin_cache.count(s.source)) skin_cache[s.source] = permutahedron_skin(skin.weight, skin.shrink);
+        if (!skin_cache.count(s.source)) skin_cache[s.source] = skin_in_fresh_process(skin.weight, out);
         b.surface = skin_cache[s.source];
         const long chi = long(b.surface.number_of_vertices()) - long(b.surface.number_of_edges()) +
                          long(b.surface.number_of_faces());
@@ -765,6 +819,8 @@ int cmd_check(const std::vector<std::string>& files) {
 void usage() {
   std::cerr << "usage: make_datasets build --out DIR [--cgal-data DIR] [--only NAME,...] [--small]\n"
                "       make_datasets check FILE...\n"
+               "       make_datasets remesh IN OUT TARGET\n"
+               "       make_datasets skin W FILE\n"
                "       make_datasets list\n";
 }
 
@@ -781,6 +837,23 @@ int main(int argc, char** argv) {
       for (const Spec& s : specs())
         std::cout << s.name << " source=" << s.source << " target_vertices=" << s.remesh.target_vertices
                   << " small=" << (s.small ? "yes" : "no") << " paper=\"" << s.paper << "\"\n";
+      return 0;
+    }
+    if (cmd == "skin") {  // the raw (canonical, unremeshed) skin surface, used by build
+      if (argc != 4) throw InputError("skin: W FILE");
+      Mesh m = permutahedron_skin(std::stod(argv[2]), 0.5);
+      write_off(m, argv[3]);
+      return 0;
+    }
+    if (cmd == "remesh") {  // isotropic remeshing of one verified surface to about TARGET vertices
+      if (argc != 5) throw InputError("remesh: IN OUT TARGET");
+      Mesh in = read_surface_strict(argv[2]);
+      RemeshParams p;
+      p.target_vertices = std::size_t(std::atol(argv[4]));
+      std::string log;
+      Mesh m = remesh_to_target(in, p, log).mesh;
+      std::cerr << log << "\n";
+      write_off(m, argv[3]);
       return 0;
     }
     if (cmd == "check") {
