@@ -146,13 +146,18 @@ Surface check_surface(Surface s) {
     throw SurfaceError("the surface intersects itself: " + std::to_string(pairs.size()) +
                        " pairs of triangles, e.g. triangles " + std::to_string(f) + " and " + std::to_string(g));
   }
+  bool flipped = false;
   if (!PMP::does_bound_a_volume(sm)) {
     for (auto& t : s.triangles) std::swap(t[1], t[2]);
-    SM flipped = to_surface_mesh(s);
-    if (!PMP::does_bound_a_volume(flipped))
+    if (!PMP::does_bound_a_volume(to_surface_mesh(s)))
       throw SurfaceError("the surface does not bound a volume (its components are not consistently oriented)");
-    s.reoriented = true;
+    flipped = true;
   }
+  if (sgn(six_volume(s)) < 0) {  // all faces inward: flip to outward
+    for (auto& t : s.triangles) std::swap(t[1], t[2]);
+    flipped = !flipped;
+  }
+  if (flipped) s.reoriented = true;
   return s;
 }
 

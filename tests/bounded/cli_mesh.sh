@@ -1,0 +1,67 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# `sliverkit mesh`: the four-row table, the meshes and the figure on a small surface, exact
+# validation passed; bad surfaces and parameters rejected the way bad input must be.
+source "$(dirname "$0")/../support/cli_lib.sh" "$1"
+
+cube="$tmp/cube.off"
+cat >"$cube" <<'END'
+OFF
+8 12 0
+0 0 0
+1 0 0
+1 1 0
+0 1 0
+0 0 1
+1 0 1
+1 1 1
+0 1 1
+3 0 2 1
+3 0 3 2
+3 4 5 6
+3 4 6 7
+3 0 1 5
+3 0 5 4
+3 1 2 6
+3 1 6 5
+3 2 3 7
+3 2 7 6
+3 3 0 4
+3 3 4 7
+END
+out="$tmp/mesh-out"
+"$sk" mesh "$cube" --out "$out" --quiet >"$tmp/stdout" 2>"$tmp/stderr"
+check "mesh on the unit cube exits 0" [ $? -eq 0 ]
+for row in "| B |" "| I |" "| R |" "| X |" "| X, int |" "| X, bd |"; do
+  check "table has row '$row'" grep -qF -- "$row" "$out/table.md"
+done
+for f in I.mesh I.vtu R.mesh R.vtu X.mesh X.vtu X.weights boundary.off table.csv report.json; do
+  check "wrote $f" [ -s "$out/$f" ]
+done
+if command -v gnuplot >/dev/null; then check "drew slivers.png" [ -s "$out/slivers.png" ]; fi
+check "report says ok" grep -q '"ok": true' "$out/report.json"
+check "X.vtu has the sliver and next-to-boundary fields" \
+  bash -c "grep -q 'Name=\"sliver\"' '$out/X.vtu' && grep -q 'Name=\"next_to_boundary\"' '$out/X.vtu'"
+check "table.csv has the B, I, R, X rows" bash -c "[ \$(grep -cE '^(B|I|R|X),' '$out/table.csv') -eq 10 ]"
+# the same input twice: the same bytes
+"$sk" mesh "$cube" --out "$tmp/again" --quiet --no-figure >/dev/null 2>&1
+check "deterministic weights" cmp -s "$out/X.weights" "$tmp/again/X.weights"
+check "deterministic mesh" cmp -s "$out/X.vtu" "$tmp/again/X.vtu"
+
+# bad input: one line, exit 2, nothing on stdout, no output directory
+head -n 21 "$cube" >"$tmp/open.off"
+sed -i '2s/.*/8 11 0/' "$tmp/open.off"
+expect_error "open surface" "not closed" mesh "$tmp/open.off" --out "$tmp/bad1"
+check "no output directory after an error" [ ! -e "$tmp/bad1" ]
+sed '11s/.*/3 0 1 2/' "$cube" >"$tmp/flip.off"
+expect_error "inconsistent orientation" "inconsistently oriented" mesh "$tmp/flip.off" --out "$tmp/bad2"
+sed '3s/.*/nan 0 0/' "$cube" >"$tmp/nan.off"
+expect_error "NaN coordinate" "non-finite|malformed|cannot read" mesh "$tmp/nan.off" --out "$tmp/bad3"
+echo "not a surface" >"$tmp/garbage.off"
+expect_error "malformed file" "cannot read|malformed" mesh "$tmp/garbage.off" --out "$tmp/bad4"
+expect_error "missing file" "cannot open" mesh "$tmp/none.off" --out "$tmp/bad5"
+expect_error "unsupported format" "unsupported surface format" mesh "$tmp/x.xyz" --out "$tmp/bad6"
+expect_error "omega0 out of range" "omega0" mesh "$cube" --omega0 0.5 --out "$tmp/bad7"
+expect_error "ratio out of range" "ratio" mesh "$cube" --ratio 0.5 --out "$tmp/bad8"
+expect_error "unknown criterion" "criterion" mesh "$cube" --criterion foo --out "$tmp/bad9"
+exit $fail

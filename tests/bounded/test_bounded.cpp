@@ -1,0 +1,264 @@
+// SPDX-License-Identifier: MIT
+// The bounded pipeline B -> I -> R -> X (issue: bounded domains): exact validation on a cube,
+// a sphere and a torus; the meshes against CGAL triangulations rebuilt from scratch (an
+// independent recount); the boundary limits by brute force; determinism; protection; and
+// bad surfaces rejected with one-line reasons.
+#include "bounded/delaunay.hpp"
+#include "bounded/pipeline.hpp"
+#include "bounded/protection.hpp"
+#include "bounded/surface.hpp"
+#include "bounded/surfaces.hpp"
+#include "support/seed.hpp"
+
+#include <CGAL/Delaunay_triangulation_3.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Regular_triangulation_3.h>
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <set>
+
+using namespace sliverkit;
+using bounded::Surface;
+using geometry::Exact;
+
+namespace {
+
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+
+std::set<std::array<int, 4>> cell_set(const triangulation::PeriodicMesh& m) {
+  std::set<std::array<int, 4>> s;
+  for (const auto& c : m.cells) {
+    auto k = c.vertex;
+    std::sort(k.begin(), k.end());
+    s.insert(k);
+  }
+  return s;
+}
+
+/// The cells inside the boundary of CGAL's regular triangulation of the weighted points,
+/// rebuilt from scratch; inside = centroid inside by Side_of_triangle_mesh.
+std::set<std::array<int, 4>> cgal_inside_cells(const Surface& boundary, const triangulation::PeriodicMesh& m) {
+  using RT = CGAL::Regular_triangulation_3<K>;
+  RT rt;
+  std::map<RT::Vertex_handle, int> index;
+  for (size_t i = 0; i < m.points.size(); ++i) {
+    const auto& p = m.points[i];
+    const auto v = rt.insert(RT::Weighted_point(RT::Bare_point(p.x, p.y, p.z), m.weights[i]));
+    index[v] = static_cast<int>(i);
+  }
+  REQUIRE(rt.number_of_vertices() == m.points.size());
+  std::vector<std::array<int, 4>> cells;
+  std::vector<geometry::Vec3<double>> centroids;
+  for (auto c = rt.finite_cells_begin(); c != rt.finite_cells_end(); ++c) {
+    std::array<int, 4> k;
+    geometry::Vec3<double> g{0, 0, 0};
+    for (int i = 0; i < 4; ++i) {
+      k[i] = index.at(c->vertex(i));
+      g = g + 0.25 * m.points[k[i]];
+    }
+    std::sort(k.begin(), k.end());
+    cells.push_back(k);
+    centroids.push_back(g);
+  }
+  const auto side = bounded::side_of_surface(boundary, centroids);
+  std::set<std::array<int, 4>> in;
+  for (size_t i = 0; i < cells.size(); ++i)
+    if (side[i] > 0) in.insert(cells[i]);
+  return in;
+}
+
+bounded::PipelineResult run(const Surface& s, std::uint64_t seed = 1,
+                            exudation::Check check = exudation::Check::cross) {
+  bounded::PipelineOptions o;
+  o.seed = seed;
+  o.check = check;
+  return bounded::run_pipeline(bounded::check_surface(s), o);
+}
+
+void require_valid(const bounded::PipelineResult& r) {
+  INFO("I: " << r.valid_I.regular.first_problem << " R: " << r.valid_R.regular.first_problem
+             << " X: " << r.valid_X.regular.first_problem);
+  CHECK(r.protection.unprotected == 0);
+  CHECK(r.initial.label_disagreements == 0);
+  CHECK(r.valid_I.ok());
+  CHECK(r.valid_R.ok());
+  CHECK(r.valid_X.ok());
+  CHECK(r.limits.violations == 0);
+  CHECK(r.limits.weight_property_violations == 0);
+  CHECK(r.exude.counters.exact_invariant_violations == 0);
+  CHECK(r.ok());
+  // Counts: interior + next to the boundary = all, bins sum to the counts.
+  for (const auto* st : {&r.stats_I, &r.stats_R, &r.stats_X}) {
+    CHECK(st->interior.tetrahedra + st->boundary.tetrahedra == st->all.tetrahedra);
+    long bins = 0;
+    for (long c : st->boundary.zeta_true_bins.count) bins += c;
+    CHECK(bins == st->boundary.tetrahedra - st->boundary.degenerate);
+  }
+}
+
+Exact power(const geometry::Vec3<double>& x, const geometry::Sphere<Exact>& s) {
+  const geometry::Vec3<Exact> d{Exact(x.x) - s.point.x, Exact(x.y) - s.point.y, Exact(x.z) - s.point.z};
+  return Exact(squared_norm(d) - s.weight);
+}
+
+}  // namespace
+
+TEST_CASE("bounded: cube and sphere and torus pass every exact check of I R and X", "[bounded]") {
+  const auto seed = testing::test_seed("bounded pipeline");
+  SECTION("unit cube (12 triangles, all corners cospherical: ties)") { require_valid(run(testing::box(1, 1, 1), seed)); }
+  SECTION("jittered icosphere") {
+    const auto r = run(testing::icosphere(3, seed), seed);
+    require_valid(r);
+    CHECK(r.refine.inserted > 0);
+    CHECK(r.exude.counters.mismatches() == 0);  // general position: double agrees with exact
+    CHECK(r.stats_X.all.zeta_true.min.value > r.stats_R.all.zeta_true.min.value);
+  }
+  SECTION("jittered torus") {
+    const auto r = run(testing::torus(40, 14, seed), seed);
+    require_valid(r);
+    CHECK(r.I.mesh.cells.size() < r.initial.finite_cells);  // a non-convex domain: cells removed
+    CHECK(r.exude.counters.mismatches() == 0);
+  }
+}
+
+TEST_CASE("bounded: I R and X equal CGAL's triangulations rebuilt from scratch and restricted to the domain",
+          "[bounded]") {
+  const auto seed = testing::test_seed("bounded vs CGAL");
+  for (const Surface& s : {testing::icosphere(3, seed), testing::torus(36, 12, seed)}) {
+    const auto r = run(s, seed);
+    REQUIRE(r.ok());
+    CHECK(cell_set(r.I.mesh) == cgal_inside_cells(r.boundary, r.I.mesh));
+    CHECK(cell_set(r.R.mesh) == cgal_inside_cells(r.boundary, r.R.mesh));
+    CHECK(cell_set(r.X.mesh) == cgal_inside_cells(r.boundary, r.X.mesh));
+    CHECK(r.X.mesh.cells.size() != r.R.mesh.cells.size());  // exudation changed the mesh
+  }
+}
+
+TEST_CASE("bounded: boundary limits and the Weight Property hold exactly for every vertex (brute force)",
+          "[bounded]") {
+  const auto seed = testing::test_seed("bounded limits");
+  const auto r = run(testing::torus(30, 10, seed), seed);
+  REQUIRE(r.ok());
+  const auto& m = r.X.mesh;
+  std::vector<geometry::Sphere<Exact>> spheres;
+  for (const auto& t : r.boundary.triangles) spheres.push_back(bounded::equator_sphere(m.points, t));
+  const Exact w0 = Exact(0.45) * Exact(0.45);
+  size_t pumped = 0, at_limit = 0;
+  for (size_t v = 0; v < m.points.size(); ++v) {
+    const Exact w(m.weights[v]);
+    REQUIRE(sgn(w) >= 0);
+    if (sgn(w) == 0) continue;
+    ++pumped;
+    Exact n2 = -1;
+    for (size_t u = 0; u < m.points.size(); ++u) {
+      if (u == v) continue;
+      const Exact d = power(m.points[v], {{Exact(m.points[u].x), Exact(m.points[u].y), Exact(m.points[u].z)}, Exact(0)});
+      if (n2 < 0 || d < n2) n2 = d;
+    }
+    REQUIRE(w <= w0 * n2);
+    Exact closest = -1;
+    for (size_t t = 0; t < spheres.size(); ++t) {
+      const auto& tr = r.boundary.triangles[t];
+      if (tr[0] == static_cast<int>(v) || tr[1] == static_cast<int>(v) || tr[2] == static_cast<int>(v)) continue;
+      const Exact p = power(m.points[v], spheres[t]);
+      REQUIRE(p >= w);
+      if (closest < 0 || p < closest) closest = p;
+    }
+    at_limit += closest >= 0 && closest < w0 * n2 ? 1 : 0;
+  }
+  CHECK(pumped > 0);
+  INFO("vertices whose limit is a protecting sphere: " << at_limit << ", pipeline says " << r.limits.capped_by_boundary);
+  CHECK(r.limits.changed == pumped);
+}
+
+TEST_CASE("bounded: same input and seed give the same weights bit for bit and the same cells", "[bounded]") {
+  const auto seed = testing::test_seed("bounded determinism");
+  const Surface s = testing::torus(30, 10, seed);
+  const auto a = run(s, seed), b = run(s, seed);
+  REQUIRE(a.X.mesh.weights.size() == b.X.mesh.weights.size());
+  for (size_t i = 0; i < a.X.mesh.weights.size(); ++i)
+    REQUIRE(std::memcmp(&a.X.mesh.weights[i], &b.X.mesh.weights[i], sizeof(double)) == 0);
+  CHECK(cell_set(a.X.mesh) == cell_set(b.X.mesh));
+  CHECK(bounded::table_csv(a).substr(0, 200).size() > 0);
+  // the exact-only path decides the same weights as cross (exact decides in both)
+  const auto e = run(s, seed, exudation::Check::exact);
+  CHECK(e.X.mesh.weights == a.X.mesh.weights);
+}
+
+TEST_CASE("bounded: protection splits until every equator sphere is empty and every triangle is a face",
+          "[bounded]") {
+  const auto seed = testing::test_seed("bounded protection");
+  // A coarse torus tube: many equator spheres reach vertices across the tube.
+  Surface s = bounded::check_surface(testing::torus(30, 10, seed));
+  const size_t before = bounded::unprotected_triangles(s.points, s.triangles).size();
+  REQUIRE(before > 0);
+  const auto rep = bounded::protect(s, 100000, bounded::delaunay_missing_faces);
+  INFO(rep.summary());
+  CHECK(rep.initial_unprotected == before);
+  CHECK(rep.splits > 0);
+  CHECK(rep.unprotected == 0);
+  CHECK(bounded::unprotected_triangles(s.points, s.triangles).empty());
+  CHECK(bounded::delaunay_missing_faces(s).empty());
+  // A 45-degree wedge: ties at its corners, missing faces split.
+  Surface w = bounded::check_surface(testing::wedge(45));
+  CHECK(bounded::protect(w, 1000, bounded::delaunay_missing_faces).unprotected == 0);
+  require_valid(run(testing::wedge(45)));
+}
+
+TEST_CASE("bounded: a sharp wedge defeats bisection and the cap says so", "[bounded]") {
+  Surface s = bounded::check_surface(testing::wedge(5.0));
+  const auto rep = bounded::protect(s, 300, bounded::delaunay_missing_faces);
+  CHECK(rep.unprotected > 0);
+  CHECK(rep.capped);
+  CHECK(rep.splits >= 300);
+  CHECK(rep.summary().find("split cap reached") != std::string::npos);
+  bounded::PipelineOptions o;
+  o.max_splits = 300;
+  CHECK_THROWS_AS(bounded::run_pipeline(bounded::check_surface(testing::wedge(5.0)), o), bounded::SurfaceError);
+}
+
+TEST_CASE("bounded: bad surfaces are rejected with a one-line reason", "[bounded]") {
+  const auto rejects = [](Surface s, const std::string& what) {
+    try {
+      bounded::check_surface(std::move(s));
+      FAIL("accepted a surface that should be rejected: " << what);
+    } catch (const bounded::SurfaceError& e) {
+      const std::string msg = e.what();
+      INFO(msg);
+      CHECK(msg.find(what) != std::string::npos);
+      CHECK(msg.find('\n') == std::string::npos);
+    }
+  };
+  Surface open = testing::box(1, 1, 1);
+  open.triangles.pop_back();
+  rejects(open, "not closed");
+  Surface flipped = testing::box(1, 1, 1);
+  std::swap(flipped.triangles[0][1], flipped.triangles[0][2]);
+  rejects(flipped, "inconsistently oriented");
+  Surface nonmanifold = testing::box(1, 1, 1);  // a third triangle on edge (0, 1)
+  nonmanifold.points.push_back({0.5, -1, 0.5});
+  nonmanifold.triangles.push_back({0, 1, 8});
+  rejects(nonmanifold, "non-manifold");
+  Surface two = testing::box(1, 1, 1);  // two overlapping cubes
+  for (const auto& p : testing::box(1, 1, 1).points) two.points.push_back({p.x + 0.5, p.y + 0.5, p.z + 0.5});
+  for (const auto& t : testing::box(1, 1, 1).triangles) two.triangles.push_back({t[0] + 8, t[1] + 8, t[2] + 8});
+  rejects(two, "intersects itself");
+  Surface nan = testing::box(1, 1, 1);
+  nan.points[3].y = std::nan("");
+  rejects(nan, "non-finite");
+  Surface dup = testing::box(1, 1, 1);
+  dup.points[7] = dup.points[6];
+  rejects(dup, "coincide");
+  Surface flat = testing::box(1, 1, 1);
+  flat.points.push_back({0.5, 0, 0});
+  flat.triangles.push_back({0, 1, 8});
+  rejects(flat, "degenerate");
+  Surface inward = testing::box(1, 1, 1);
+  for (auto& t : inward.triangles) std::swap(t[1], t[2]);
+  CHECK(bounded::check_surface(inward).reoriented);
+  CHECK_THROWS_AS(bounded::read_surface("/nonexistent/surface.off"), bounded::SurfaceError);
+  CHECK_THROWS_AS(bounded::read_surface("surface.xyz"), bounded::SurfaceError);
+}
