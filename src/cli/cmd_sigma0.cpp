@@ -1006,8 +1006,10 @@ int sweep(const Plan& plan, const sigma0_mpi::Session& mpi) {
   };
   const auto deliver = [&](const std::string& line) { root ? store(line) : mpi.send_to_root(line); };
 
-  size_t open = workers.size();
-  while (open > 0 || (root && rows.size() < total)) {
+  // Rank 0 runs until it has every row and every other rank's end marker (an empty line,
+  // sent synchronously after that rank's last row; MPI keeps the order of one sender's lines).
+  size_t open = workers.size(), ranks_done = 1;
+  while (open > 0 || (root && (rows.size() < total || ranks_done < nranks))) {
     std::vector<pollfd> pfds;
     std::vector<Worker*> polled;
     for (auto& w : workers)
@@ -1050,9 +1052,10 @@ int sweep(const Plan& plan, const sigma0_mpi::Session& mpi) {
     }
     if (root) {
       std::string line;
-      while (mpi.try_receive(line)) store(line);
+      while (mpi.try_receive(line)) line.empty() ? void(++ranks_done) : store(line);
     }
   }
+  mpi.done_to_root();
   if (root) {
     csv.rows.clear();
     for (const auto& [i, r] : rows) csv.rows.push_back(r);
@@ -1065,7 +1068,6 @@ int sweep(const Plan& plan, const sigma0_mpi::Session& mpi) {
               << " x " << jobs << " job" << (jobs > 1 ? "s" : "") << "; written " << csv_path << ", " << o.out
               << "/summary.json, " << o.out << "/report.md and the figures\n";
   }
-  mpi.barrier();
   return 0;
 }
 

@@ -117,9 +117,11 @@ bool Session::try_receive(std::string& line) const {
 #endif
 }
 
-void Session::barrier() const {
+void Session::done_to_root() const {
 #ifdef SLIVERKIT_HAVE_MPI
-  if (active_ && size_ > 1) MPI_Barrier(MPI_COMM_WORLD);
+  if (!active_ || rank_ == 0) return;
+  char none = 0;
+  MPI_Ssend(&none, 0, MPI_CHAR, 0, kLineTag, MPI_COMM_WORLD);
 #endif
 }
 

@@ -36,9 +36,12 @@ class Session {
   void broadcast(std::string& text) const;
   /// A finished run's line, from a rank != 0 to rank 0 (small, eager).
   void send_to_root(const std::string& line) const;
+  /// From a rank != 0 after its last line: an empty line, sent synchronously (returns once
+  /// rank 0 has received it), so that no rank waits in a busy-polling MPI collective while
+  /// the others still work (on a shared machine that spinning would take their CPU).
+  void done_to_root() const;
   /// On rank 0: one pending line from any rank, without blocking; false when there is none.
   bool try_receive(std::string& line) const;
-  void barrier() const;
   /// MPI_Abort(code) on a multi-rank session (an error on one rank must not leave the
   /// others waiting); returns on a one-rank session.
   void abort(int code) const;
