@@ -235,7 +235,14 @@ DomainDelaunay::DomainDelaunay(const Surface& boundary) : impl_(std::make_unique
   for (size_t i = 0; i < finite.size(); ++i) {
     ++m.initial.finite_cells;
     m.initial.inside_cells += finite[i]->info().inside ? 1 : 0;
-    if (side[i] != 0 && (side[i] > 0) != finite[i]->info().inside) ++m.initial.label_disagreements;
+    if (side[i] == 0 || (side[i] > 0) == finite[i]->info().inside) continue;
+    // A cell so flat that its (rounded) centroid may lie on either side of the surface says
+    // nothing: |6V| below 1e-9 L^3 (e.g. four points of two nearly coplanar boundary triangles).
+    const auto v = m.tet(finite[i]);
+    double l2 = 0;
+    for (int a = 0; a < 4; ++a)
+      for (int b = a + 1; b < 4; ++b) l2 = std::max(l2, squared_norm(v[a] - v[b]));
+    if (std::abs(orient(v[0], v[1], v[2], v[3])) > 1e-9 * l2 * std::sqrt(l2)) ++m.initial.label_disagreements;
   }
   m.spheres = std::make_unique<EquatorSpheres>(m.points, m.boundary);
   m.initial.seconds = seconds_since(t0);

@@ -34,7 +34,9 @@ struct InitialReport {
   size_t finite_cells = 0, inside_cells = 0;
   size_t missing_boundary_faces = 0;  ///< boundary triangles that are not Delaunay faces
   /// Cells whose inside/outside label (by flood fill from the infinite cells, never crossing a
-  /// boundary triangle) disagrees with CGAL's Side_of_triangle_mesh at the cell's centroid.
+  /// boundary triangle) disagrees with CGAL's Side_of_triangle_mesh at the cell's centroid
+  /// (cells flatter than |6V| = 1e-9 L^3, whose rounded centroid can fall on either side, are
+  /// not counted).
   size_t label_disagreements = 0;
   double seconds = 0;
 };
