@@ -5,14 +5,16 @@
 # constants (`sliverkit claims --empirical`).  Usage:
 #   proofs/regenerate-empirical.sh [BUILD_DIR]
 # SLIVERKIT_TABLE_N (|S0| of the full sections, default 10000) and SLIVERKIT_TREND (further
-# |S0| of the trend table, default 1000,100000; "" for none) override the sizes.
+# |S0| of the trend table, default 1000,30000; "" for none) override the sizes.  The default
+# takes about 5 min of CPU (8 min wall under load 8 on 2 cores); SLIVERKIT_TREND=1000,30000,100000
+# adds about 12 min of CPU and 3 GB of memory (estimated: time and memory grow linearly in |S0|).
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$here/build}
 bin=$build/sliverkit
 [ -x "$bin" ] || { echo "regenerate-empirical: $bin not built (run scripts/bootstrap.sh)" >&2; exit 2; }
 n=${SLIVERKIT_TABLE_N:-10000}
-trend=${SLIVERKIT_TREND-1000,100000}
+trend=${SLIVERKIT_TREND-1000,30000}
 out=$here/proofs/EMPIRICAL.md
 plots=$here/proofs/empirical
 tmp=$(mktemp "$out.XXXXXX")
