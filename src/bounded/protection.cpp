@@ -174,7 +174,7 @@ ProtectionReport protect(Surface& s, size_t max_splits, const MissingFaces& miss
     if (bad.empty()) break;
     r.example_triangle = bad[0].first;
     r.example_vertex = bad[0].second;
-    if (r.splits >= max_splits) {
+    if (r.splits >= max_splits || r.capped) {
       r.capped = true;
       break;
     }
@@ -188,9 +188,24 @@ ProtectionReport protect(Surface& s, size_t max_splits, const MissingFaces& miss
     std::vector<Candidate> cand;
     for (const auto& [t, q] : bad) {
       const auto& tri = s.triangles[t];
-      int best = 0;
-      for (int k = 1; k < 3; ++k)
-        if (len2(tri[k], tri[(k + 1) % 3]) > len2(tri[best], tri[(best + 1) % 3])) best = k;
+      // The edge the offending vertex encroaches (q inside its diametral sphere: angle aqb
+      // obtuse), the longest such; else the longest edge.  As in Ruppert's and Shewchuk's
+      // refinement, splitting encroached edges first keeps the splits near the offender (e.g.
+      // on a crease of the surface, where longest-edge bisection cascades).
+      int best = -1;
+      if (q >= 0)
+        for (int k = 0; k < 3; ++k) {
+          const auto& a = s.points[tri[k]];
+          const auto& b = s.points[tri[(k + 1) % 3]];
+          if (dot(a - s.points[q], b - s.points[q]) < 0 &&
+              (best < 0 || len2(tri[k], tri[(k + 1) % 3]) > len2(tri[best], tri[(best + 1) % 3])))
+            best = k;
+        }
+      if (best < 0) {
+        best = 0;
+        for (int k = 1; k < 3; ++k)
+          if (len2(tri[k], tri[(k + 1) % 3]) > len2(tri[best], tri[(best + 1) % 3])) best = k;
+      }
       const int a = tri[best], b = tri[(best + 1) % 3];
       cand.push_back({len2(a, b), t, {std::min(a, b), std::max(a, b)}});
     }
@@ -209,11 +224,26 @@ ProtectionReport protect(Surface& s, size_t max_splits, const MissingFaces& miss
       if (r.splits >= max_splits) break;
       const auto& faces = edge_faces[c.edge];
       if (std::any_of(faces.begin(), faces.end(), [&](int f) { return touched[f] != 0; })) continue;
-      for (int f : faces) touched[f] = 1;
       const auto& a = s.points[c.edge.first];
       const auto& b = s.points[c.edge.second];
+      const Vec3<double> m{(a.x + b.x) / 2, (a.y + b.y) / 2, (a.z + b.z) / 2};
+      // The rounded midpoint must make two proper triangles on each side (it fails for an
+      // edge a few ulps long): otherwise bisection has reached its end.
+      const auto proper = [&](const Vec3<double>& p, const Vec3<double>& q, const Vec3<double>& o) {
+        return squared_norm(cross(exact(q) - exact(p), exact(o) - exact(p))) != 0;
+      };
+      bool ok = !(m == a || m == b);
+      for (int f : faces)
+        for (int v : s.triangles[f])
+          if (ok && v != c.edge.first && v != c.edge.second)
+            ok = proper(a, m, s.points[v]) && proper(m, b, s.points[v]);
+      if (!ok) {
+        r.capped = true;
+        continue;
+      }
+      for (int f : faces) touched[f] = 1;
       split_at[c.edge] = static_cast<int>(s.points.size());
-      s.points.push_back({(a.x + b.x) / 2, (a.y + b.y) / 2, (a.z + b.z) / 2});
+      s.points.push_back(m);
       ++r.splits;
     }
     std::vector<Triangle> next;

@@ -72,9 +72,10 @@ struct ProtectionReport {
 };
 
 /// Makes the surface protected by edge bisection.  Procedure, per round: find every offending
-/// triangle (exactly); visit them by decreasing longest edge (ties by index) and mark each
-/// one's longest edge for splitting unless a triangle on either side already has a marked
-/// edge; split every marked edge at its midpoint (the double nearest (a + b) / 2), each of its
+/// triangle (exactly) and choose one edge of each: the longest edge whose diametral sphere
+/// contains the offending vertex (the edge it encroaches), else the longest edge; visit them
+/// by decreasing length (ties by index) and mark each chosen edge for splitting unless a
+/// triangle on either side already has a marked edge; split every marked edge at its midpoint (the double nearest (a + b) / 2), each of its
 /// two triangles into two.  Rounds repeat until no triangle offends or `max_splits` is
 /// reached.  Sharp input angles (two sheets of the surface meeting at a small angle) can
 /// defeat bisection: the cap stops it and the report says what is left.  The surface is
