@@ -6,8 +6,8 @@
 #   proofs/regenerate-empirical.sh [BUILD_DIR]
 # SLIVERKIT_TABLE_N (|S0| of the full sections, default 10000) and SLIVERKIT_TREND (further
 # |S0| of the trend table, default 1000,30000; "" for none) override the sizes.  The default
-# takes about 5 min of CPU (8 min wall under load 8 on 2 cores); SLIVERKIT_TREND=1000,30000,100000
-# adds about 12 min of CPU and 3 GB of memory (estimated: time and memory grow linearly in |S0|).
+# took 4.6 min of CPU (8 min wall under load 8.8 on 2 cores); SLIVERKIT_TREND=1000,30000,100000
+# (the committed EMPIRICAL.md) took 1082 s wall, 926 s CPU and 2.7 GB at load 2.7.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$here/build}
