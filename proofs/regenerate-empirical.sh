@@ -43,7 +43,7 @@ rm -f "$body.time"
   echo "sliver-theorem.md. Only the times should vary from run to run: the |S0| ~ 10^3 and 10^4 columns,"
   echo "the sections and the plots were the same bytes in four runs, but at |S0| ~ 3x10^4, rho0 = 1, two runs"
   echo "refined different sets (n = 1337 -> 26865 points, n = 1340 -> 26873): the refinement of large sets"
-  echo "(src/triangulation, through CGAL) is not reproducible within one long process; see the issue."
+  echo "(src/triangulation, through CGAL) is not reproducible within one long process (upstream of src/claims)."
   cat "$body"
 } > "$tmp"
 grep -q '^| claim' "$tmp" || { echo "regenerate-empirical: sliverkit printed no table" >&2; exit 1; }
