@@ -350,17 +350,25 @@ RefinementResult refine_to_ratio(const std::vector<Vec3<double>>& initial, const
       // address-dependent order decides): translate it canonically, the vertex with the
       // smallest coordinates at offset 0, so the doubles computed below (and the inserted
       // circumcentres) are the same on every run.
-      int canon = 0;
-      for (int i = 1; i < 4; ++i) {
+      // Ties (in CGAL's 27-sheeted covering a cell may hold two copies of one point) are broken
+      // by the offset; and the four vertices are put in a canonical order (CGAL's order within
+      // a cell depends on its history), so the double circumcentre is rounded the same way.
+      const auto key = [&](int i) {
         const auto& a = tet[i].first;
-        const auto& b = tet[canon].first;
-        if (std::make_tuple(a.x(), a.y(), a.z()) < std::make_tuple(b.x(), b.y(), b.z())) canon = i;
-      }
+        const auto& o = tet[i].second;
+        return std::make_tuple(a.x(), a.y(), a.z(), o.x(), o.y(), o.z());
+      };
+      int canon = 0;
+      for (int i = 1; i < 4; ++i)
+        if (key(i) < key(canon)) canon = i;
       std::array<Vec3<double>, 4> v;
       for (int i = 0; i < 4; ++i) {
         const auto o = tet[i].second - tet[canon].second;
         v[i] = {tet[i].first.x() + o.x(), tet[i].first.y() + o.y(), tet[i].first.z() + o.z()};
       }
+      std::sort(v.begin(), v.end(), [](const Vec3<double>& a, const Vec3<double>& b) {
+        return std::tie(a.x, a.y, a.z) < std::tie(b.x, b.y, b.z);
+      });
       Vec3<double> centre;
       double r2;
       const double q2 = ratio2_double(v, &centre, &r2);
@@ -396,7 +404,10 @@ RefinementResult refine_to_ratio(const std::vector<Vec3<double>>& initial, const
       res.exact_threshold_decisions += cert.exact_evaluations;
       res.max_ratio2 = cert.max_ratio2;
       for (int ci : cert.violating) {
-        const auto v = mesh.tetrahedron(mesh.cells[ci]);
+        auto v = mesh.tetrahedron(mesh.cells[ci]);
+        std::sort(v.begin(), v.end(), [](const Vec3<double>& a, const Vec3<double>& b) {
+          return std::tie(a.x, a.y, a.z) < std::tie(b.x, b.y, b.z);
+        });
         Vec3<double> centre;
         double r2;
         const double q2 = ratio2_double(v, &centre, &r2);

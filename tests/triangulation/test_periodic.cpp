@@ -216,3 +216,24 @@ TEST_CASE("bad point sets are rejected with a reason", "[triangulation]") {
   CHECK_THROWS_WITH(periodic_delaunay(out), Catch::Contains("not in [0,1)^3"));
   CHECK_THROWS_WITH(periodic_delaunay(uniform(8, 1)), Catch::Contains("1-sheeted"));
 }
+
+TEST_CASE("refinement does not depend on what ran before it in the process", "[triangulation][refine]") {
+  // Regression: CGAL stores a cell's vertices in a history-dependent order (and, in its
+  // 27-sheeted covering, a cell may hold two copies of one point), so the double circumcentre
+  // was rounded differently from run to run: 1340 uniform points (seed 1) refined to Ratio
+  // Property [1] gave 26852, 26879, 26870 points in one process.
+  pointsets::GeneratorOptions g;
+  g.n = 1340;
+  g.seed = 1;
+  const auto pts = pointsets::generate_points(g);
+  triangulation::RefinementOptions o;
+  o.rho0 = 1.0;
+  const auto first = triangulation::refine_to_ratio(pts, o);
+  pointsets::GeneratorOptions other = g;
+  other.n = 2000;
+  other.seed = 7;
+  (void)triangulation::refine_to_ratio(pointsets::generate_points(other), o);  // unrelated work
+  const auto second = triangulation::refine_to_ratio(pts, o);
+  REQUIRE(first.points.size() == second.points.size());
+  CHECK(first.points == second.points);
+}
