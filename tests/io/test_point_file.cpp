@@ -80,7 +80,7 @@ TEST_CASE("point files round-trip bit-exactly in both formats", "[io]") {
   }
 }
 
-TEST_CASE("the extremes of [0, 1) survive both formats", "[io]") {
+TEST_CASE("the extremes of the unit interval survive both formats", "[io]") {
   const std::vector<Vec3<double>> pts{{0.0, std::nextafter(1.0, 0.0), 0x1p-1074},
                                       {0x1p-1022, std::nextafter(0x1p-1022, 0.0), 0.1},
                                       {1.0 / 3.0, 2.0 / 3.0, std::nextafter(0.5, 1.0)}};

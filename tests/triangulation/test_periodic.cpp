@@ -30,7 +30,7 @@ std::vector<geometry::Vec3<double>> uniform(size_t n, std::uint64_t seed) {
 
 }  // namespace
 
-TEST_CASE("generators are seeded, deterministic and in [0,1)^3", "[pointsets]") {
+TEST_CASE("generators are seeded, deterministic and in the unit cube", "[pointsets]") {
   const std::uint64_t seed = sliverkit::testing::test_seed("generators");
   for (auto gen : {pointsets::Generator::uniform, pointsets::Generator::jittered, pointsets::Generator::bcc}) {
     pointsets::GeneratorOptions g;
