@@ -32,16 +32,6 @@ double since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-std::string weights_file(const std::vector<double>& w) {
-  std::string s = "sliverkit-weights 1 " + std::to_string(w.size()) + "\n";
-  char buf[64];
-  for (double x : w) {
-    std::snprintf(buf, sizeof buf, "%a\n", x);
-    s += buf;
-  }
-  return s;
-}
-
 nlohmann::json summary(const quality::Statistics& s) {
   return {{"tetrahedra", s.tetrahedra},
           {"min_sigma", s.sigma.min.value},
@@ -169,7 +159,7 @@ nlohmann::json run_exudation(const ExudeCliOptions& o) {
   r["seconds"] = res.seconds;
   r["seconds_total"] = since(t_total);
   r["exudation_over_delaunay"] = res.seconds / std::max(1e-9, r["seconds_delaunay"].get<double>());
-  if (!o.weights_out.empty()) write_file_atomically(o.weights_out, weights_file(res.weights));
+  if (!o.weights_out.empty()) write_file_atomically(o.weights_out, io::format_weights(res.weights));
   if (!o.mesh_out.empty()) write_file_atomically(o.mesh_out, io::format_mesh(after_mesh, after.cells, mesh_format));
   if (!o.json_out.empty()) write_file_atomically(o.json_out, r.dump(2) + "\n");
   if (!v.ok || !wp.ok) throw InputError("exact validation of the exuded triangulation failed: " + v.first_problem);

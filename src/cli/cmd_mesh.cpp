@@ -7,6 +7,7 @@
 #include "cli/command.hpp"
 #include "io/gnuplot.hpp"
 #include "io/mesh_writer.hpp"
+#include "io/point_file.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -31,16 +32,6 @@ struct MeshCliOptions {
   size_t max_splits = 0, max_sinks = 2000000;
   bool json = false, quiet = false, no_figure = false;
 };
-
-std::string weights_file(const std::vector<double>& w) {
-  std::string s = "sliverkit-weights 1 " + std::to_string(w.size()) + "\n";
-  char buf[64];
-  for (double x : w) {
-    std::snprintf(buf, sizeof buf, "%a\n", x);
-    s += buf;
-  }
-  return s;
-}
 
 nlohmann::json validation_json(const bounded::StageValidation& v) {
   return {{"ok", v.ok()},
@@ -240,7 +231,7 @@ int run_mesh(const MeshCliOptions& o) {
   write_mesh("R", r.R, r.stats_R);
   write_mesh("X", r.X, r.stats_X);
   write_file_atomically(o.out + "/boundary.off", bounded::format_off(r.boundary));
-  write_file_atomically(o.out + "/X.weights", weights_file(r.X.mesh.weights));
+  write_file_atomically(o.out + "/X.weights", io::format_weights(r.X.mesh.weights));
   write_file_atomically(o.out + "/table.csv", bounded::table_csv(r));
   write_file_atomically(o.out + "/report.json", j.dump(2) + "\n");
   std::string figure_note;

@@ -162,7 +162,8 @@ std::string histogram_png(const std::string& title, const std::string& xlabel, c
   }
 }
 
-/// The weights file of the exude pipeline ("sliverkit-weights 1 N", then N hex floats).
+/// The weights file of the exude pipeline (io::format_weights: "sliverkit-weights 1 N", then N
+/// hex floats).
 std::vector<double> read_weights(const std::string& path) {
   std::ifstream in(path);
   std::string magic;

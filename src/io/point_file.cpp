@@ -235,4 +235,14 @@ std::vector<geometry::Vec3<double>> read_points(const std::string& path) {
   return parse_points(ss.str(), path, format);
 }
 
+std::string format_weights(const std::vector<double>& weights) {
+  std::string s = "sliverkit-weights 1 " + std::to_string(weights.size()) + "\n";
+  char buf[64];
+  for (double x : weights) {
+    std::snprintf(buf, sizeof buf, "%a\n", x);
+    s += buf;
+  }
+  return s;
+}
+
 }  // namespace sliverkit::io

@@ -43,4 +43,8 @@ std::vector<geometry::Vec3<double>> parse_points(const std::string& text, const 
 /// Reads and validates the point file at `path` (format from the extension).
 std::vector<geometry::Vec3<double>> read_points(const std::string& path);
 
+/// A weights file (`sliverkit exude --weights`, `sliverkit mesh`'s X.weights): the line
+/// "sliverkit-weights 1 N", then N weights as C99 hex floats, one per line (bit-exact).
+std::string format_weights(const std::vector<double>& weights);
+
 }  // namespace sliverkit::io
