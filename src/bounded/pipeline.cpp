@@ -83,8 +83,8 @@ StageStatistics stage_statistics(const BoundedMesh& m, bool keep_cells) {
   return st;
 }
 
-std::vector<Exact> boundary_weight_caps(const BoundedMesh& m, const std::vector<Exact>& nn2, double omega0) {
-  const EquatorSpheres spheres(m.mesh.points, m.boundary);
+std::vector<Exact> boundary_weight_caps(const BoundedMesh& m, const EquatorSpheres& spheres,
+                                        const std::vector<Exact>& nn2, double omega0) {
   const Exact w0 = Exact(omega0) * Exact(omega0);
   std::vector<Exact> caps(m.mesh.points.size());
   for (size_t v = 0; v < caps.size(); ++v)
@@ -135,7 +135,10 @@ PipelineResult run_pipeline(const Surface& input, const PipelineOptions& o) {
   // X: sliver exudation with the boundary limits.
   t0 = std::chrono::steady_clock::now();
   const std::vector<Exact> nn2 = dd.nearest_neighbour_distance2();
-  const std::vector<Exact> caps = boundary_weight_caps(r.R, nn2, o.omega0);
+  // One set of protecting spheres for the caps and the end-of-run check (X keeps R's points
+  // and boundary).
+  const EquatorSpheres spheres(r.R.mesh.points, r.R.boundary);
+  const std::vector<Exact> caps = boundary_weight_caps(r.R, spheres, nn2, o.omega0);
   exudation::Mesh mesh(r.R.mesh);
   exudation::ExudeOptions eo;
   eo.omega0 = o.omega0;
@@ -158,7 +161,6 @@ PipelineResult run_pipeline(const Surface& input, const PipelineOptions& o) {
   r.valid_X = validate_stage(r.X);
   r.stats_X = stage_statistics(r.X, o.keep_cells);
   // The boundary limits and the Weight Property, exactly, for every vertex.
-  const EquatorSpheres spheres(r.X.mesh.points, r.X.boundary);
   const Exact w0 = Exact(o.omega0) * Exact(o.omega0);
   r.limits.vertices = r.X.mesh.points.size();
   for (size_t v = 0; v < r.limits.vertices; ++v) {

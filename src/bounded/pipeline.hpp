@@ -81,7 +81,9 @@ struct PipelineResult {
 
 /// The weight cap of every vertex from the protecting spheres: min over triangles (not
 /// incident to it) of |x - c|^2 - R^2, only below omega0^2 N(p)^2 (else that value).  Exact.
-std::vector<Exact> boundary_weight_caps(const BoundedMesh& mesh, const std::vector<Exact>& nn2, double omega0);
+/// `spheres` are the protecting spheres of mesh.boundary over mesh.mesh.points.
+std::vector<Exact> boundary_weight_caps(const BoundedMesh& mesh, const EquatorSpheres& spheres,
+                                        const std::vector<Exact>& nn2, double omega0);
 
 /// Runs B -> I -> R -> X on a checked surface.  Throws SurfaceError when the boundary cannot
 /// be protected (the report says what is left).

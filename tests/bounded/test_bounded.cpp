@@ -219,7 +219,7 @@ TEST_CASE("bounded: same input and seed give the same weights bit for bit and th
   for (size_t i = 0; i < a.X.mesh.weights.size(); ++i)
     REQUIRE(std::memcmp(&a.X.mesh.weights[i], &b.X.mesh.weights[i], sizeof(double)) == 0);
   CHECK(cell_set(a.X.mesh) == cell_set(b.X.mesh));
-  CHECK(bounded::table_csv(a).substr(0, 200).size() > 0);
+  CHECK(cell_set(a.R.mesh) == cell_set(b.R.mesh));
   // the exact-only path decides the same weights as cross (exact decides in both)
   const auto e = run(s, seed, exudation::Check::exact);
   CHECK(e.X.mesh.weights == a.X.mesh.weights);
