@@ -60,6 +60,9 @@ nlohmann::json run_exudation(const ExudeCliOptions& o) {
   eo.seed = o.seed;
   if (o.passes < 1 || o.passes > 1000) throw InputError("--passes must lie in [1, 1000]");
   eo.passes = o.passes;
+  if (o.polish_cells < 1) throw InputError("--polish-cells must be at least 1");
+  eo.polish = o.polish;
+  eo.polish_cells = o.polish_cells;
   io::MeshFormat mesh_format{};
   if (!o.mesh_out.empty()) {
     try {
@@ -152,7 +155,16 @@ nlohmann::json run_exudation(const ExudeCliOptions& o) {
   r["passes"] = o.passes;
   r["passes_run"] = res.passes_run;
   r["changed_per_pass"] = res.changed_per_pass;
-  r["beyond_the_papers"] = o.passes > 1;
+  r["beyond_the_papers"] = o.passes > 1 || eo.order == exudation::Order::worst_cell || o.polish;
+  if (o.polish) {
+    r["polish"] = {{"cells", o.polish_cells},
+                   {"rounds", res.polish_rounds},
+                   {"attempts", res.polish_attempts},
+                   {"improved", res.polish_improved},
+                   {"reset_failures", res.polish_reset_failures},
+                   {"accept", c.accept},
+                   {"accept_mismatches", c.accept_mismatches}};
+  }
   r["weights_changed"] = res.changed;
   r["fraction_weights_changed"] = del.points.empty() ? 0.0 : double(res.changed) / del.points.size();
   r["no_double_inside"] = res.no_double_inside;
@@ -216,6 +228,12 @@ CommandRegistrar reg{
       sub.add_option("--passes", o->passes,
                      "passes over the vertices; 1 = the papers' single pass; more = BEYOND THE PAPERS: "
                      "re-pump upward from the current weights until a pass changes nothing")
+          ->capture_default_str();
+      sub.add_flag("--polish", o->polish,
+                   "BEYOND THE PAPERS: after the passes, re-pump the vertices of the worst cells over their "
+                   "whole weight range (lower weights too), keeping a re-pump only if it raises that star's "
+                   "minimum (certified): the global minimum never decreases; rounds until it stops rising");
+      sub.add_option("--polish-cells", o->polish_cells, "with --polish: the worst cells each round starts from")
           ->capture_default_str();
       sub.add_flag("--json", o->json, "print the JSON report");
       sub.add_flag("--quiet", o->quiet, "no progress on stderr");

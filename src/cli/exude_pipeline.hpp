@@ -22,6 +22,8 @@ struct ExudeCliOptions {
   std::string weights_out, mesh_out, json_out;
   bool json = false, quiet = false;
   int passes = 1;  ///< 1: the papers' single pass; more: beyond the papers (re-pumping upward)
+  bool polish = false;       ///< beyond the papers: monotone ascent on the global minimum afterwards
+  size_t polish_cells = 100;  ///< how many of the worst cells each polish round starts from
 };
 
 

@@ -8,6 +8,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <optional>
 #include <queue>
 #include <random>
 #include <sstream>
@@ -91,9 +93,16 @@ ExudeResult exude(Mesh& mesh, const std::vector<Exact>& nn2, const ExudeOptions&
   const auto log = [&](int p, const char* kind, const std::string& detail) {
     if (r.log.size() < 100) r.log.push_back({p, kind, describe(mesh, p) + ": " + detail});
   };
-  // One pump of vertex p from its current weight; returns the new star's cells if the
-  // weight changed, nothing otherwise.
-  const auto pump_one = [&](int p) -> std::vector<int> {
+  // The pumping decision for vertex p from its current weight (every floating-point decision
+  // cross-checked in --check cross); nothing is applied yet.
+  struct Decision {
+    double current = 0, weight = 0;
+    int steps = 0;
+    std::vector<int> absorbed;
+    std::optional<Certified> height;  ///< the chosen interval's height (exact, certified modes)
+    double height_double = 0;         ///< the double sweep's (none, cross)
+  };
+  const auto decide = [&](int p, const std::vector<int>* watched) -> Decision {
     Exact t_max_exact = w0 * nn2[p];
     if (o.weight_cap && (*o.weight_cap)[p] < t_max_exact)
       t_max_exact = sgn((*o.weight_cap)[p]) > 0 ? (*o.weight_cap)[p] : Exact(0);
@@ -101,9 +110,9 @@ ExudeResult exude(Mesh& mesh, const std::vector<Exact>& nn2, const ExudeOptions&
     int steps = 0;
     const double current = mesh.weight(p);
     double weight = current;
-    std::vector<int> new_cells;
+    Decision out;
     if (o.check == Check::none) {
-      const auto d = pump_vertex<double>(mesh, p, t_max_double, o.criterion);
+      const auto d = pump_vertex<double>(mesh, p, t_max_double, o.criterion, false, watched);
       r.flat_cone_cells_double += d.flat_cone_cells;
       const auto& iv = d.skyline[d.best];
       steps = iv.steps;
@@ -112,10 +121,11 @@ ExudeResult exude(Mesh& mesh, const std::vector<Exact>& nn2, const ExudeOptions&
         if (w && Exact(*w) <= t_max_exact) weight = *w;
         else steps = 0, ++r.no_double_inside;
       }
-      if (steps > 0 || weight != current) new_cells = apply_pump(mesh, p, absorbed_cells(d, steps), weight);
+      out.absorbed = absorbed_cells(d, steps);
+      out.height_double = d.skyline[d.best].height;
     } else {
       // The exact sweep: certified numbers (interval filter, exact rationals on demand).
-      const auto e = pump_vertex<Certified>(mesh, p, Certified(t_max_exact), o.criterion);
+      const auto e = pump_vertex<Certified>(mesh, p, Certified(t_max_exact), o.criterion, false, watched);
       r.counters.exact_invariant_violations += e.invariant_violations;
       const auto& iv = e.skyline[e.best];
       steps = iv.steps;
@@ -125,12 +135,13 @@ ExudeResult exude(Mesh& mesh, const std::vector<Exact>& nn2, const ExudeOptions&
         else steps = 0, ++r.no_double_inside;
       }
       if (o.check == Check::cross) {
-        auto d = pump_vertex<double>(mesh, p, t_max_double, o.criterion);
+        auto d = pump_vertex<double>(mesh, p, t_max_double, o.criterion, false, watched);
         if (o.corrupt_fast_path_for_testing && !d.steps.empty()) {
           std::reverse(d.steps.begin(), d.steps.end());  // a wrong pop order
           d.best = static_cast<int>(d.skyline.size()) - 1;
         }
         r.flat_cone_cells_double += d.flat_cone_cells;
+        out.height_double = d.skyline[d.best].height;
         // Which cell is absorbed, in order (over the pops both made below t_max).
         const size_t n = std::max(d.steps.size(), e.steps.size());
         for (size_t i = 0; i < n; ++i) {
@@ -179,65 +190,147 @@ ExudeResult exude(Mesh& mesh, const std::vector<Exact>& nn2, const ExudeOptions&
         }
       }
       if (Exact(weight) > t_max_exact) throw std::logic_error("exude: exact weight above the limit");
-      if (steps > 0 || weight != current) new_cells = apply_pump(mesh, p, absorbed_cells(e, steps), weight);
+      out.absorbed = absorbed_cells(e, steps);
+      out.height = iv.height;
     }
+    out.current = current;
+    out.weight = weight;
+    out.steps = steps;
+    return out;
+  };
+  // Applies a decision; returns the new star's cells if the weight changed, nothing otherwise.
+  const auto apply = [&](int p, const Decision& d) -> std::vector<int> {
+    std::vector<int> new_cells;
+    if (d.steps > 0 || d.weight != d.current) new_cells = apply_pump(mesh, p, d.absorbed, d.weight);
     r.exact_evaluations = Certified::exact_evaluations();
     ++r.pumped;
-    if (weight == current) return {};
+    if (d.weight == d.current) return {};
     ++r.changed;
     return new_cells;
   };
+  // One pump of vertex p from its current weight (the papers' PUMP).
+  const auto pump_one = [&](int p) { return apply(p, decide(p, nullptr)); };
   if (o.passes < 1) throw std::invalid_argument("passes must be at least 1");
-  if (o.order == Order::worst_cell) {
-    // BEYOND THE PAPERS (CGAL's exuder's strategy): the worst cell first, dynamically; try
-    // its vertices in turn, keep the first pump that raises the vertex's star minimum, queue
-    // the new cells; a cell none of whose vertices improves is dropped.
-    struct Entry {
-      double score;
-      int cell;
-      std::array<int, 4> v;
-      bool operator>(const Entry& e) const { return score != e.score ? score > e.score : cell > e.cell; }
-    };
+  // The dynamic worst-cell queue (CGAL's exuder's loop): the worst live cell first; try its
+  // vertices in increasing index, keep the first that `try_vertex` changes, queue the new
+  // cells whose score is below `bound`; a cell none of whose vertices changes is dropped.
+  struct Entry {
+    double score;
+    int cell;
+    std::array<int, 4> v;
+    bool operator>(const Entry& e) const { return score != e.score ? score > e.score : cell > e.cell; }
+  };
+  const auto worst_cell_loop = [&](const auto& try_vertex, double bound, size_t cap) {
     std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> q;
-    const auto push = [&](int c) { q.push({cell_score(mesh, c, o.criterion), c, mesh.cell(c).vertex}); };
+    const auto push = [&](int c) {
+      const double sc = cell_score(mesh, c, o.criterion);
+      if (sc < bound) q.push({sc, c, mesh.cell(c).vertex});
+    };
     for (size_t c = 0; c < mesh.cell_slots(); ++c)
       if (mesh.alive(static_cast<int>(c))) push(static_cast<int>(c));
-    const size_t cap = 20 * mesh.data().points.size() + 100;
-    size_t pops = 0;
-    while (!q.empty() && r.pumped < cap) {
+    size_t pops = 0, tries = 0;
+    while (!q.empty() && tries < cap) {
       const Entry e = q.top();
       q.pop();
       if (!mesh.alive(e.cell) || mesh.cell(e.cell).vertex != e.v) continue;  // gone
       std::array<int, 4> vs = e.v;
       std::sort(vs.begin(), vs.end());
       for (int v : vs) {
-        const auto created = pump_one(v);
+        ++tries;
+        const auto created = try_vertex(v);
         if (!created.empty()) {
           for (int c : created) push(c);
           break;
         }
       }
-      if (o.progress && ++pops % 5000 == 0) o.progress(r.pumped, cap);
+      if (o.progress && ++pops % 5000 == 0) o.progress(tries, cap);
     }
+  };
+  if (o.order == Order::worst_cell) {
+    // BEYOND THE PAPERS (CGAL's exuder's strategy): every cell queued; a vertex is kept when
+    // its upward pump raises its star minimum (vertices may be pumped many times).
+    worst_cell_loop(pump_one, HUGE_VAL, 20 * mesh.data().points.size() + 100);
     r.passes_run = 1;
     r.changed_per_pass.push_back(r.changed);
-    r.weights = mesh.data().weights;
-    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    return r;
+  } else {
+    for (int pass = 1; pass <= o.passes; ++pass) {
+      // Later passes: worst first by the current mesh (random/input orders keep their order).
+      const std::vector<int> order = schedule(mesh, o.order, o.seed, o.criterion);
+      size_t changed_before = r.changed;
+      size_t done = 0;
+      for (int p : order) {
+        pump_one(p);
+        ++done;
+        if (o.progress && (done % 1000 == 0 || done == order.size() * o.passes)) o.progress(done, order.size() * o.passes);
+      }
+      r.passes_run = pass;
+      r.changed_per_pass.push_back(r.changed - changed_before);
+      if (r.changed == changed_before) break;
+    }
   }
-  for (int pass = 1; pass <= o.passes; ++pass) {
-  // Later passes: worst first by the current mesh (random/input orders keep their order).
-  const std::vector<int> order = schedule(mesh, o.order, o.seed, o.criterion);
-  size_t changed_before = r.changed;
-  size_t done = 0;
-  for (int p : order) {
-    pump_one(p);
-    ++done;
-    if (o.progress && (done % 1000 == 0 || done == order.size() * o.passes)) o.progress(done, order.size() * o.passes);
-  }
-  r.passes_run = pass;
-  r.changed_per_pass.push_back(r.changed - changed_before);
-  if (r.changed == changed_before) break;
+  if (o.polish) {
+    // BEYOND THE PAPERS: monotone coordinate ascent on the global minimum.  A re-pump of p
+    // sweeps its whole weight range from 0 (lower weights too: reset_weight_to_zero) and is
+    // kept only if the new star's minimum is strictly above the current star's (decided
+    // exactly unless --check none); otherwise p's star and weight are put back.  Cells
+    // outside p's star do not change, so the global minimum never decreases.
+    const auto polish_one = [&](int p) -> std::vector<int> {
+      ++r.polish_attempts;
+      std::optional<Certified> h;
+      double hd = 0;
+      if (o.check != Check::none) h = star_height<Certified>(mesh, p, o.criterion);
+      if (o.check != Check::exact) hd = star_height<double>(mesh, p, o.criterion);
+      std::optional<WeightReset> reset;
+      if (mesh.weight(p) != 0) {
+        reset = reset_weight_to_zero(mesh, p);
+        if (!reset) ++r.polish_reset_failures;  // then the sweep goes up from the current weight
+      }
+      // Below the old weight, cells of the triangulation without p stay in the mesh: their
+      // scores count in the heights (watched) until the sweep absorbs them.
+      const Decision d = decide(p, reset ? &reset->released : nullptr);
+      const bool changes = d.steps > 0 || d.weight != d.current;
+      // The double path accepts only a rise beyond rounding: the same tetrahedron scored from
+      // another vertex order differs in the last bits, and "improvements" of that size would
+      // cycle.  The exact decision (cross, exact) is strict, and strict rises cannot cycle
+      // (each raises the multiset of cell scores in leximin order).
+      const bool accept_double = changes && d.height_double > hd + 1e-12 * std::fabs(hd);
+      const bool accept = o.check == Check::none ? accept_double : changes && *d.height > *h;
+      if (o.check == Check::cross) {
+        ++r.counters.accept;
+        if (accept != accept_double) {
+          ++r.counters.accept_mismatches;
+          std::ostringstream os;
+          os << "polish: double " << (accept_double ? "accepts" : "rejects") << " the re-pump, exact "
+             << (accept ? "accepts" : "rejects") << " (star minimum " << *h << ", new " << *d.height << ")";
+          log(p, "accept", os.str());
+        }
+      }
+      if (!accept) {
+        if (reset) undo_reset(mesh, p, *reset);
+        return {};
+      }
+      ++r.polish_improved;
+      return apply(p, d);
+    };
+    // Rounds over the cells below a bound (the worst ones), until a round leaves the global
+    // minimum where it was.
+    for (;;) {
+      double worst = HUGE_VAL;
+      std::vector<double> scores;
+      for (size_t c = 0; c < mesh.cell_slots(); ++c)
+        if (mesh.alive(static_cast<int>(c))) scores.push_back(cell_score(mesh, static_cast<int>(c), o.criterion));
+      const size_t k = std::min(scores.size() - 1, static_cast<size_t>(o.polish_cells));
+      std::nth_element(scores.begin(), scores.begin() + k, scores.end());
+      const double bound = scores[k];
+      worst = *std::min_element(scores.begin(), scores.begin() + k + 1);
+      const size_t improved = r.polish_improved;
+      worst_cell_loop(polish_one, bound, 20 * mesh.data().points.size() + 100);
+      ++r.polish_rounds;
+      double now = HUGE_VAL;
+      for (size_t c = 0; c < mesh.cell_slots(); ++c)
+        if (mesh.alive(static_cast<int>(c))) now = std::min(now, cell_score(mesh, static_cast<int>(c), o.criterion));
+      if (r.polish_improved == improved || !(now > worst) || r.polish_rounds >= 10) break;
+    }
   }
   r.weights = mesh.data().weights;
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -47,6 +47,13 @@ struct ExudeOptions {
   /// protecting equator spheres (bounded/boundary_limits); the weight limit of p becomes
   /// min(omega0^2 N(p)^2, (*weight_cap)[p]).  Null: no cap (the periodic case).
   const std::vector<Exact>* weight_cap = nullptr;
+  /// BEYOND THE PAPERS: after the passes, polish the worst cells by monotone coordinate
+  /// ascent on the global minimum (see exude.cpp): the vertices of the `polish_cells` worst
+  /// cells, worst first, are re-pumped over their whole weight range (from 0, so lower
+  /// weights too) and a re-pump is kept only if it raises that vertex's star minimum
+  /// strictly; rounds repeat while the global minimum rises.
+  bool polish = false;
+  size_t polish_cells = 100;
   std::function<void(size_t done, size_t total)> progress;  ///< called now and then
   /// Test hook: corrupts the double path's critical weights (to show the mismatch counter
   /// fires).  Never set by the command line.
@@ -60,16 +67,18 @@ struct DecisionCounters {
   size_t argmax = 0, argmax_mismatches = 0;          ///< the skyline's highest interval
   size_t inside = 0, inside_mismatches = 0;          ///< proposed weight strictly inside the exact interval
   size_t limit = 0, limit_mismatches = 0;            ///< weight <= the limit (omega0^2 N(p)^2, cap), exactly
+  size_t accept = 0, accept_mismatches = 0;          ///< polish: new star minimum > current (beyond the papers)
   size_t exact_invariant_violations = 0;             ///< must stay 0: the mathematics
-  size_t total() const { return pops + invariant_checks + argmax + inside + limit; }
+  size_t total() const { return pops + invariant_checks + argmax + inside + limit + accept; }
   size_t mismatches() const {
-    return pop_mismatches + invariant_violations + argmax_mismatches + inside_mismatches + limit_mismatches;
+    return pop_mismatches + invariant_violations + argmax_mismatches + inside_mismatches + limit_mismatches +
+           accept_mismatches;
   }
 };
 
 struct MismatchRecord {
   int vertex;
-  std::string kind;    ///< "pop", "argmax", "inside", "limit", "invariant"
+  std::string kind;    ///< "pop", "argmax", "inside", "limit", "invariant", "accept"
   std::string detail;  ///< the configuration and both answers, exact values as fractions
 };
 
@@ -83,6 +92,8 @@ struct ExudeResult {
   size_t no_double_inside = 0;  ///< best interval too narrow for a double: weight kept at 0
   size_t flat_cone_cells_double = 0;
   size_t exact_evaluations = 0;  ///< certified values the interval filter could not settle
+  size_t polish_attempts = 0, polish_improved = 0, polish_rounds = 0;
+  size_t polish_reset_failures = 0;  ///< stars whose weight could not be set back to 0 (walls, degenerate link)
   double seconds = 0;
 };
 

@@ -6,6 +6,7 @@
 #include "geometry/vec3.hpp"
 #include "io/parse_number.hpp"
 #include "quality/tetra_quality.hpp"
+#include "triangulation/local_regular.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -109,30 +110,84 @@ FT det4(const std::array<std::array<FT, 4>, 4>& m) {
             m[3][3] * d3(0, 1, 2, 0, 1, 2));
 }
 
+/// The cells incident to p, each with the translation bringing it into p's frame (p at
+/// offset 0), sorted by cell index.
+std::vector<std::pair<int, Offset>> star_cells(const Mesh& mesh, int p) {
+  const int c0 = mesh.vertex_cell(p);
+  const int i0 = mesh.index_of(c0, p);
+  std::vector<std::pair<int, Offset>> star, stack{{c0, sub({0, 0, 0}, mesh.cell(c0).offset[i0])}};
+  std::set<int> seen{c0};
+  while (!stack.empty()) {
+    const auto [s, ds] = stack.back();
+    stack.pop_back();
+    star.push_back({s, ds});
+    const int ip = mesh.index_of(s, p);
+    for (int i = 0; i < 4; ++i) {
+      if (i == ip) continue;
+      const int n = mesh.cell(s).neighbor[i];
+      if (n == kWall) continue;  // a boundary facet through p (bounded domains)
+      if (seen.insert(n).second) stack.push_back({n, mesh.neighbour_shift(s, ds, i, n)});
+    }
+  }
+  std::sort(star.begin(), star.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  return star;
+}
+
+/// The four vertex copies of cell c translated by `shift`.
+std::array<Ref, 4> cell_refs(const Mesh& mesh, int c, const Offset& shift) {
+  std::array<Ref, 4> r;
+  for (int i = 0; i < 4; ++i) r[i] = mesh.ref(c, i, shift);
+  return r;
+}
+
+/// pi(p, c) = |p - z_c|^2 - Z_c^2 for the orthosphere (z_c, Z_c^2) of the cell with vertex
+/// copies `refs` (p's frame): with e_i = x_i - p and c_i = |e_i|^2 - w_i, (y = z - p, kappa)
+/// solves 2 e_i . y - kappa = c_i.
+template <class T>
+T critical_weight_in(const Mesh& mesh, int p, const std::array<Ref, 4>& refs) {
+  const Vec3<T> pp = position<T>(mesh.data(), Ref{p, {0, 0, 0}});
+  std::array<std::array<T, 4>, 4> a, ac;
+  for (int i = 0; i < 4; ++i) {
+    const Ref& r = refs[i];
+    const Vec3<T> e = position<T>(mesh.data(), r) - pp;
+    const T ci = T(squared_norm(e) - T(mesh.weight(r.v)));
+    a[i] = {T(2 * e.x), T(2 * e.y), T(2 * e.z), T(-1)};
+    ac[i] = {a[i][0], a[i][1], a[i][2], ci};
+  }
+  const T den = det4(a);
+  if (sign_of(den) == Sign::zero) throw std::logic_error("pump: a flat cell in the triangulation");
+  return T(det4(ac) / den);
+}
+
+/// The same, certified: an interval enclosure (inside a Protect_FPU_rounding scope) and the
+/// exact value on demand.
+Certified certified_critical_weight(const Mesh& mesh, int p, const std::array<Ref, 4>& refs) {
+  const auto& m = mesh.data();
+  // The enclosure may be unbounded (a denominator straddling 0): comparisons then fall
+  // back to the exact value.
+  FastInterval iv(-HUGE_VAL, HUGE_VAL);
+  const Vec3<FastInterval> pp = position<FastInterval>(m, Ref{p, {0, 0, 0}});
+  std::array<std::array<FastInterval, 4>, 4> a, ac;
+  for (int i = 0; i < 4; ++i) {
+    const Vec3<FastInterval> e = position<FastInterval>(m, refs[i]) - pp;
+    const FastInterval ci = squared_norm(e) - FastInterval(mesh.weight(refs[i].v));
+    a[i] = {2 * e.x, 2 * e.y, 2 * e.z, FastInterval(-1)};
+    ac[i] = {a[i][0], a[i][1], a[i][2], ci};
+  }
+  const FastInterval den = det4(a);
+  if (den.inf() > 0 || den.sup() < 0) iv = det4(ac) / den;
+  const Mesh* mp = &mesh;
+  return Certified(Interval(iv.inf(), iv.sup()), [mp, p, refs] { return critical_weight_in<Exact>(*mp, p, refs); });
+}
+
 template <class FT>
 class Sweep {
  public:
   Sweep(const Mesh& mesh, int p, Criterion criterion) : mesh_(mesh), m_(mesh.data()), p_(p), criterion_(criterion) {}
 
-  /// p's star at weight 0: the cells incident to p, and the cells of T0 just outside it.
+  /// p's star at its current weight: the cells incident to p, and the cells of T0 just outside it.
   void init() {
-    const int c0 = mesh_.vertex_cell(p_);
-    const int i0 = mesh_.index_of(c0, p_);
-    std::vector<std::pair<int, Offset>> stack{{c0, sub({0, 0, 0}, mesh_.cell(c0).offset[i0])}};
-    std::set<int> seen{c0};
-    while (!stack.empty()) {
-      const auto [s, ds] = stack.back();
-      stack.pop_back();
-      star_.push_back({s, ds});
-      const int ip = mesh_.index_of(s, p_);
-      for (int i = 0; i < 4; ++i) {
-        if (i == ip) continue;
-        const int n = mesh_.cell(s).neighbor[i];
-        if (n == kWall) continue;  // a boundary facet through p (bounded domains)
-        if (seen.insert(n).second) stack.push_back({n, mesh_.neighbour_shift(s, ds, i, n)});
-      }
-    }
-    std::sort(star_.begin(), star_.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    star_ = star_cells(mesh_, p_);
     for (const auto& [s, ds] : star_) {
       const int ip = mesh_.index_of(s, p_);
       std::array<Ref, 4> cone;
@@ -140,6 +195,16 @@ class Sweep {
       if (!(cone[ip].o == Offset{0, 0, 0})) throw std::logic_error("pump: p is not at offset 0 in its star");
       const int outer = mesh_.cell(s).neighbor[ip];
       add_boundary(cone, ip, outer, outer == kWall ? Offset{0, 0, 0} : mesh_.neighbour_shift(s, ds, ip, outer));
+    }
+  }
+
+  /// Cells of the mesh not incident to p whose scores count in the skyline's heights until
+  /// the sweep absorbs them (the cells a lower weight of p leaves in the mesh).
+  void watch(const std::vector<int>& cells) {
+    for (int c : cells) {
+      const FT sc = score(cell_refs(mesh_, c, {0, 0, 0}));
+      watched_.emplace(c, sc);
+      heights_.insert(sc);
     }
   }
 
@@ -164,6 +229,10 @@ class Sweep {
   struct Entry;
   PumpStep<FT> absorb_entry(const Entry& e) {
     now_ = e.key;
+    if (const auto w = watched_.find(e.cell); w != watched_.end()) {
+      heights_.erase(heights_.find(w->second));
+      watched_.erase(w);
+    }
     const Offset dc = frontier_shift_.at(e.cell);
     frontier_shift_.erase(e.cell);
     absorbed_.push_back({e.cell, dc});
@@ -195,6 +264,7 @@ class Sweep {
   }
 
   FT height() const { return *heights_.begin(); }
+
   size_t flat() const { return flat_; }
   size_t star_size() const { return star_.size(); }
 
@@ -268,46 +338,9 @@ class Sweep {
     if (!combinatorial_) frontier_.push({critical_weight(outer, outer_shift), outer});
   }
 
-  /// pi(p, c) = |p - z_c|^2 - Z_c^2 for the orthosphere (z_c, Z_c^2) of cell c: with
-  /// e_i = x_i - p and c_i = |e_i|^2 - w_i, (y = z - p, kappa) solves 2 e_i . y - kappa = c_i.
-  template <class T>
-  static T critical_weight_in(const Mesh& mesh, int p, int c, const Offset& shift) {
-    const Vec3<T> pp = position<T>(mesh.data(), Ref{p, {0, 0, 0}});
-    std::array<std::array<T, 4>, 4> a, ac;
-    for (int i = 0; i < 4; ++i) {
-      const Ref r = mesh.ref(c, i, shift);
-      const Vec3<T> e = position<T>(mesh.data(), r) - pp;
-      const T ci = T(squared_norm(e) - T(mesh.weight(r.v)));
-      a[i] = {T(2 * e.x), T(2 * e.y), T(2 * e.z), T(-1)};
-      ac[i] = {a[i][0], a[i][1], a[i][2], ci};
-    }
-    const T den = det4(a);
-    if (sign_of(den) == Sign::zero) throw std::logic_error("pump: a flat cell in the triangulation");
-    return T(det4(ac) / den);
-  }
-
   FT critical_weight(int c, const Offset& shift) const {
-    if constexpr (std::is_same_v<FT, Certified>) {
-      const Mesh* mesh = &mesh_;
-      const int p = p_;
-      // The enclosure may be unbounded (a denominator straddling 0): comparisons then fall
-      // back to the exact value.
-      FastInterval iv(-HUGE_VAL, HUGE_VAL);
-      const Vec3<FastInterval> pp = position<FastInterval>(m_, Ref{p_, {0, 0, 0}});
-      std::array<std::array<FastInterval, 4>, 4> a, ac;
-      for (int i = 0; i < 4; ++i) {
-        const Ref r = mesh_.ref(c, i, shift);
-        const Vec3<FastInterval> e = position<FastInterval>(m_, r) - pp;
-        const FastInterval ci = squared_norm(e) - FastInterval(mesh_.weight(r.v));
-        a[i] = {2 * e.x, 2 * e.y, 2 * e.z, FastInterval(-1)};
-        ac[i] = {a[i][0], a[i][1], a[i][2], ci};
-      }
-      const FastInterval den = det4(a);
-      if (den.inf() > 0 || den.sup() < 0) iv = det4(ac) / den;
-      return Certified(Interval(iv.inf(), iv.sup()), [mesh, p, c, shift] { return critical_weight_in<Exact>(*mesh, p, c, shift); });
-    } else {
-      return critical_weight_in<FT>(mesh_, p_, c, shift);
-    }
+    if constexpr (std::is_same_v<FT, Certified>) return certified_critical_weight(mesh_, p_, cell_refs(mesh_, c, shift));
+    else return critical_weight_in<FT>(mesh_, p_, cell_refs(mesh_, c, shift));
   }
 
   const Mesh& mesh_;
@@ -320,6 +353,7 @@ class Sweep {
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> frontier_;
   std::map<int, Offset> frontier_shift_;
   std::set<int> in_c_;
+  std::map<int, FT> watched_;
   size_t flat_ = 0;
   FT now_ = FT(0);
   std::vector<ConeLifetime<FT>>* lifetimes_ = nullptr;
@@ -346,7 +380,7 @@ const char* to_string(Criterion c) {
 
 template <class FT>
 PumpTrajectory<FT> pump_vertex(const Mesh& mesh, int p, const FT& t_max, Criterion criterion,
-                               bool record_lifetimes) {
+                               bool record_lifetimes, const std::vector<int>* watched) {
   // Certified sweeps do their interval arithmetic in one rounding-mode scope (upward).
   std::optional<CGAL::Protect_FPU_rounding<true>> rounding;
   if constexpr (std::is_same_v<FT, Certified>) rounding.emplace();
@@ -354,6 +388,7 @@ PumpTrajectory<FT> pump_vertex(const Mesh& mesh, int p, const FT& t_max, Criteri
   PumpTrajectory<FT> tr;
   if (record_lifetimes) sweep.record_lifetimes(&tr.lifetimes);
   sweep.init();
+  if (watched) sweep.watch(*watched);
   tr.vertex = p;
   tr.t_max = t_max;
   tr.star_cells = sweep.star_size();
@@ -382,6 +417,7 @@ PumpTrajectory<FT> pump_vertex(const Mesh& mesh, int p, const FT& t_max, Criteri
     ++steps;
   }
   tr.skyline.push_back({lo, t_max, sweep.height(), steps});
+
   sweep.close_lifetimes(t_max);
   tr.flat_cone_cells = sweep.flat();
   // Highest interval of positive width; ties: the smallest weight.
@@ -395,9 +431,9 @@ PumpTrajectory<FT> pump_vertex(const Mesh& mesh, int p, const FT& t_max, Criteri
   return tr;
 }
 
-template PumpTrajectory<double> pump_vertex(const Mesh&, int, const double&, Criterion, bool);
-template PumpTrajectory<Certified> pump_vertex(const Mesh&, int, const Certified&, Criterion, bool);
-template PumpTrajectory<Exact> pump_vertex(const Mesh&, int, const Exact&, Criterion, bool);
+template PumpTrajectory<double> pump_vertex(const Mesh&, int, const double&, Criterion, bool, const std::vector<int>*);
+template PumpTrajectory<Certified> pump_vertex(const Mesh&, int, const Certified&, Criterion, bool, const std::vector<int>*);
+template PumpTrajectory<Exact> pump_vertex(const Mesh&, int, const Exact&, Criterion, bool, const std::vector<int>*);
 
 std::optional<double> weight_inside(const Exact& lo, const Exact& hi) {
   if (!(lo < hi)) return std::nullopt;
@@ -409,69 +445,62 @@ std::optional<double> weight_inside(const Exact& lo, const Exact& hi) {
   return std::nullopt;
 }
 
-std::vector<int> apply_pump(Mesh& mesh, int p, const std::vector<int>& absorbed, double weight) {
-  Sweep<double> sweep(mesh, p, Criterion::sigma);
-  sweep.set_combinatorial();
-  sweep.init();
-  for (int c : absorbed) sweep.absorb(c);
-  std::vector<PeriodicCell> created;
+namespace {
+
+using FacetKey = std::array<Ref, 3>;
+
+FacetKey facet_key_of(const PeriodicCell& c, int without) {
+  FacetKey key;
+  for (int j = 0, m = 0; j < 4; ++j)
+    if (j != without) key[m++] = {c.vertex[j], c.offset[j]};
+  std::sort(key.begin(), key.end());
+  return key;
+}
+
+/// Replaces the cells `removed` (a region around p: its star, or what reset_weight_to_zero
+/// put there) by `created` (cells in p's frame, positively oriented) and rebuilds the
+/// adjacency: facets of created cells are matched among themselves, else with the cells
+/// outside the region (`outside`: the region's boundary facets, keyed in p's frame, with the
+/// outer cell and the translation of its stored frame into p's frame), else they must be
+/// walls.  Returns the indices given to the created cells.
+std::vector<int> replace_region(Mesh& mesh, const std::vector<int>& removed, std::vector<PeriodicCell> created,
+                                const std::map<FacetKey, std::pair<int, Offset>>& outside,
+                                const std::set<FacetKey>& walls) {
   struct OuterLink {
     int outer, k;
-    Offset p_offset;  // p's offset in the outer cell's stored frame
+    Offset shift;
+    size_t created, i;
   };
   std::vector<OuterLink> links;
-  for (const auto& [key, f] : sweep.boundary()) {
-    PeriodicCell c;
+  for (size_t n = 0; n < created.size(); ++n) {
+    PeriodicCell& c = created[n];
     for (int i = 0; i < 4; ++i) {
-      c.vertex[i] = f.cone[i].v;
-      c.offset[i] = f.cone[i].o;
-    }
-    if (f.outer == kWall) {  // the cone's base is a boundary triangle
-      c.neighbor[f.apex] = kWall;
-      c.opposite_vertex[f.apex] = -1;
-      c.opposite_offset[f.apex] = {0, 0, 0};
-      created.push_back(c);
-      links.push_back({kWall, -1, {0, 0, 0}});
-      continue;
-    }
-    // Across the facet opposite p: the outer cell, whose vertex off the facet is found by
-    // translating it into p's frame.
-    const PeriodicCell& o = mesh.cell(f.outer);
-    int k = -1;
-    for (int i = 0; i < 4; ++i) {
-      const Ref r{o.vertex[i], add(o.offset[i], f.outer_shift)};
-      if (std::find(key.begin(), key.end(), r) == key.end()) k = i;
-    }
-    if (k < 0) throw std::logic_error("apply_pump: outer cell does not match its facet");
-    c.neighbor[f.apex] = f.outer;
-    c.opposite_vertex[f.apex] = o.vertex[k];
-    c.opposite_offset[f.apex] = add(o.offset[k], f.outer_shift);
-    links.push_back({f.outer, k, sub({0, 0, 0}, f.outer_shift)});
-    created.push_back(c);
-  }
-  // Walls through p (boundary triangles at a boundary vertex of a bounded domain) stay walls
-  // of the new star; only bounded meshes have walls, and their offsets are all 0.
-  std::set<std::array<Ref, 3>> walls;
-  for (int r : sweep.replaced_cells())
-    for (int i = 0; i < 4; ++i)
-      if (mesh.cell(r).neighbor[i] == kWall) {
-        std::array<Ref, 3> key;
-        for (int j = 0, m = 0; j < 4; ++j)
-          if (j != i) key[m++] = {mesh.cell(r).vertex[j], mesh.cell(r).offset[j]};
-        std::sort(key.begin(), key.end());
-        walls.insert(key);
+      const auto it = outside.find(facet_key_of(c, i));
+      if (it == outside.end()) continue;
+      const auto& [outer, shift] = it->second;
+      // Across the facet: the outer cell, whose vertex off the facet is found by translating
+      // it into p's frame.
+      const PeriodicCell& o = mesh.cell(outer);
+      int k = -1;
+      for (int j = 0; j < 4; ++j) {
+        const Ref r{o.vertex[j], add(o.offset[j], shift)};
+        if (std::find(it->first.begin(), it->first.end(), r) == it->first.end()) k = j;
       }
-  const std::vector<int> ids = mesh.replace(sweep.replaced_cells(), created);
-  // Neighbours among the cone cells: facets through p, matched by their sorted vertex refs.
-  std::map<std::array<Ref, 3>, std::pair<int, int>> open;
+      if (k < 0) throw std::logic_error("replace_region: outer cell does not match its facet");
+      c.neighbor[i] = outer;
+      c.opposite_vertex[i] = o.vertex[k];
+      c.opposite_offset[i] = add(o.offset[k], shift);
+      links.push_back({outer, k, shift, n, static_cast<size_t>(i)});
+    }
+  }
+  const std::vector<int> ids = mesh.replace(removed, std::move(created));
+  // Facets inside the region, matched by their sorted vertex copies.
+  std::map<FacetKey, std::pair<int, int>> open;
   for (size_t n = 0; n < ids.size(); ++n) {
     PeriodicCell& c = mesh.mutable_cell(ids[n]);
     for (int i = 0; i < 4; ++i) {
-      if (c.vertex[i] == p && c.offset[i] == Offset{0, 0, 0}) continue;
-      std::array<Ref, 3> key;
-      for (int j = 0, m = 0; j < 4; ++j)
-        if (j != i) key[m++] = {c.vertex[j], c.offset[j]};
-      std::sort(key.begin(), key.end());
+      const FacetKey key = facet_key_of(c, i);
+      if (outside.count(key)) continue;
       auto it = open.find(key);
       if (it == open.end()) {
         open[key] = {ids[n], i};
@@ -489,23 +518,209 @@ std::vector<int> apply_pump(Mesh& mesh, int p, const std::vector<int>& absorbed,
     }
   }
   for (const auto& [key, side] : open) {
-    if (!walls.count(key)) throw std::logic_error("apply_pump: the new star is not closed");
+    if (!walls.count(key)) throw std::logic_error("replace_region: the new region is not closed");
     PeriodicCell& c = mesh.mutable_cell(side.first);
     c.neighbor[side.second] = kWall;
     c.opposite_vertex[side.second] = -1;
     c.opposite_offset[side.second] = {0, 0, 0};
   }
-  for (size_t n = 0; n < links.size(); ++n) {
-    if (links[n].outer == kWall) continue;
-    PeriodicCell& o = mesh.mutable_cell(links[n].outer);
-    o.neighbor[links[n].k] = ids[n];
-    o.opposite_vertex[links[n].k] = p;
-    o.opposite_offset[links[n].k] = links[n].p_offset;
+  for (const auto& l : links) {
+    const PeriodicCell& c = mesh.cell(ids[l.created]);
+    PeriodicCell& o = mesh.mutable_cell(l.outer);
+    o.neighbor[l.k] = ids[l.created];
+    o.opposite_vertex[l.k] = c.vertex[l.i];
+    o.opposite_offset[l.k] = sub(c.offset[l.i], l.shift);
   }
+  return ids;
+}
+
+}  // namespace
+
+std::vector<int> apply_pump(Mesh& mesh, int p, const std::vector<int>& absorbed, double weight) {
+  Sweep<double> sweep(mesh, p, Criterion::sigma);
+  sweep.set_combinatorial();
+  sweep.init();
+  for (int c : absorbed) sweep.absorb(c);
+  std::vector<PeriodicCell> created;
+  std::map<FacetKey, std::pair<int, Offset>> outside;
+  for (const auto& [key, f] : sweep.boundary()) {
+    PeriodicCell c;
+    for (int i = 0; i < 4; ++i) {
+      c.vertex[i] = f.cone[i].v;
+      c.offset[i] = f.cone[i].o;
+    }
+    if (f.outer == kWall) {  // the cone's base is a boundary triangle
+      c.neighbor[f.apex] = kWall;
+      c.opposite_vertex[f.apex] = -1;
+      c.opposite_offset[f.apex] = {0, 0, 0};
+    } else {
+      outside[key] = {f.outer, f.outer_shift};
+    }
+    created.push_back(c);
+  }
+  // Walls through p (boundary triangles at a boundary vertex of a bounded domain) stay walls
+  // of the new star, and so do the walls under the cones; only bounded meshes have walls,
+  // and their offsets are all 0.
+  std::set<FacetKey> walls;
+  for (const auto& [key, f] : sweep.boundary())
+    if (f.outer == kWall) walls.insert(key);
+  for (int r : sweep.replaced_cells())
+    for (int i = 0; i < 4; ++i)
+      if (mesh.cell(r).neighbor[i] == kWall) walls.insert(facet_key_of(mesh.cell(r), i));
+  const std::vector<int> ids = replace_region(mesh, sweep.replaced_cells(), std::move(created), outside, walls);
   mesh.set_weight(p, weight);
   return ids;
 }
 
+template <class FT>
+FT star_height(const Mesh& mesh, int p, Criterion criterion) {
+  std::optional<CGAL::Protect_FPU_rounding<true>> rounding;
+  if constexpr (std::is_same_v<FT, Certified>) rounding.emplace();
+  Sweep<FT> sweep(mesh, p, criterion);
+  sweep.init();
+  return sweep.height();
+}
+template double star_height(const Mesh&, int, Criterion);
+template Certified star_height(const Mesh&, int, Criterion);
+
+namespace {
+
+/// +1 or -1: on which side of its facet opposite slot i the vertex in slot i of a positively
+/// oriented cell lies, relative to the facet's vertex copies in sorted order.  Two cells
+/// sharing a facet lie on the same side of it iff their signs agree (no arithmetic needed).
+int apex_side(const std::array<Ref, 4>& cell, int i) {
+  std::array<Ref, 3> f;
+  for (int j = 0, m = 0; j < 4; ++j)
+    if (j != i) f[m++] = cell[j];
+  int parity = (3 - i) % 2 ? -1 : 1;  // moving slot i to slot 3
+  for (int a = 0; a < 3; ++a)  // bubble sort, counting transpositions
+    for (int b = 0; b + 1 < 3 - a; ++b)
+      if (f[b + 1] < f[b]) std::swap(f[b], f[b + 1]), parity = -parity;
+  return parity;
+}
+
+FacetKey sorted_facet(const std::array<Ref, 4>& cell, int i) {
+  FacetKey k;
+  for (int j = 0, m = 0; j < 4; ++j)
+    if (j != i) k[m++] = cell[j];
+  std::sort(k.begin(), k.end());
+  return k;
+}
+
+PeriodicCell cell_of(const std::array<Ref, 4>& refs) {
+  PeriodicCell c;
+  for (int i = 0; i < 4; ++i) {
+    c.vertex[i] = refs[i].v;
+    c.offset[i] = refs[i].o;
+  }
+  return c;
+}
+
+}  // namespace
+
+std::optional<WeightReset> reset_weight_to_zero(Mesh& mesh, int p) {
+  WeightReset r;
+  r.old_weight = mesh.weight(p);
+  const auto star = star_cells(mesh, p);
+  std::vector<int> star_ids;
+  std::vector<Ref> link;
+  std::map<FacetKey, int> link_side;  // link facet -> the side p lies on
+  for (const auto& [s, ds] : star) {
+    const auto refs = cell_refs(mesh, s, ds);
+    const int ip = mesh.index_of(s, p);
+    for (int i = 0; i < 4; ++i)
+      if (mesh.cell(s).neighbor[i] == kWall) return std::nullopt;  // bounded domains: not here
+    const FacetKey key = sorted_facet(refs, ip);
+    r.outside[key] = {mesh.cell(s).neighbor[ip], mesh.neighbour_shift(s, ds, ip, mesh.cell(s).neighbor[ip])};
+    link_side[key] = apex_side(refs, ip);
+    for (int i = 0; i < 4; ++i)
+      if (i != ip) link.push_back(refs[i]);
+    star_ids.push_back(s);
+    r.old_star.push_back(cell_of(refs));
+  }
+  std::sort(link.begin(), link.end());
+  link.erase(std::unique(link.begin(), link.end()), link.end());
+  // T0 inside the star: the cells of the regular triangulation of the link that fill it.
+  // They are cells of T0 (their orthospheres are empty of S \ {p}: T0's cells there have
+  // only link vertices), and T0's cells fill the star, so no other cell can be inside.
+  std::vector<triangulation::LocalWeightedPoint> local;
+  for (const Ref& x : link) local.push_back({mesh.data().points[x.v], x.o, mesh.weight(x.v)});
+  const auto tets = triangulation::local_regular_cells(local);
+  if (!tets) return std::nullopt;
+  std::vector<std::array<Ref, 4>> cells;
+  std::map<FacetKey, std::vector<std::pair<int, int>>> by_facet;  // facet -> (cell, slot)
+  for (const auto& t : *tets) {
+    std::array<Ref, 4> c;
+    for (int i = 0; i < 4; ++i) c[i] = link[t[i]];
+    for (int i = 0; i < 4; ++i) by_facet[sorted_facet(c, i)].push_back({static_cast<int>(cells.size()), i});
+    cells.push_back(c);
+  }
+  // Flood fill from the link facets (each a facet of the local triangulation, the hole on
+  // p's side), never crossing a link facet.
+  std::vector<char> in_hole(cells.size(), 0);
+  std::vector<int> stack;
+  for (const auto& [key, side] : link_side) {
+    const auto it = by_facet.find(key);
+    if (it == by_facet.end()) return std::nullopt;  // not a facet there: degenerate, give up
+    int found = -1;
+    for (const auto& [c, i] : it->second)
+      if (apex_side(cells[c], i) == side) found = c;
+    if (found < 0) return std::nullopt;  // the hole side is outside the link's hull
+    if (!in_hole[found]) in_hole[found] = 1, stack.push_back(found);
+  }
+  while (!stack.empty()) {
+    const int c = stack.back();
+    stack.pop_back();
+    for (int i = 0; i < 4; ++i) {
+      const FacetKey key = sorted_facet(cells[c], i);
+      if (link_side.count(key)) continue;
+      const auto& sides = by_facet.at(key);
+      if (sides.size() != 2) return std::nullopt;  // the hole leaks to the hull: inconsistent
+      const int n = sides[0].first == c ? sides[1].first : sides[0].first;
+      if (!in_hole[n]) in_hole[n] = 1, stack.push_back(n);
+    }
+  }
+  // C(0): the hole's cells in conflict with p at weight 0 (critical weight < 0, exactly);
+  // p's star at weight 0 is the cone over its boundary, the rest of the hole stays.
+  std::vector<char> in_c0(cells.size(), 0);
+  {
+    CGAL::Protect_FPU_rounding<true> rounding;
+    const Certified zero(0);
+    for (size_t c = 0; c < cells.size(); ++c)
+      if (in_hole[c]) in_c0[c] = certified_critical_weight(mesh, p, cells[c]) < zero;
+  }
+  std::vector<PeriodicCell> created;
+  std::vector<size_t> kept;  // indices into created of the hole's cells outside C(0)
+  size_t cones = 0;
+  for (size_t c = 0; c < cells.size(); ++c) {
+    if (!in_hole[c]) continue;
+    if (!in_c0[c]) {
+      kept.push_back(created.size());
+      created.push_back(cell_of(cells[c]));
+      continue;
+    }
+    for (int i = 0; i < 4; ++i) {
+      const auto& sides = by_facet.at(sorted_facet(cells[c], i));
+      bool interior = false;
+      for (const auto& [n, j] : sides) interior |= n != static_cast<int>(c) && in_c0[n];
+      if (interior) continue;
+      std::array<Ref, 4> cone = cells[c];
+      cone[i] = Ref{p, {0, 0, 0}};  // p lies on the side of the vertex it replaces
+      created.push_back(cell_of(cone));
+      ++cones;
+    }
+  }
+  if (cones == 0) return std::nullopt;  // p would be hidden at weight 0 (cannot happen under the Weight Property)
+  r.cells = replace_region(mesh, star_ids, std::move(created), r.outside, {});
+  for (size_t k : kept) r.released.push_back(r.cells[k]);
+  mesh.set_weight(p, 0);
+  return r;
+}
+
+void undo_reset(Mesh& mesh, int p, const WeightReset& r) {
+  replace_region(mesh, r.cells, r.old_star, r.outside, {});
+  mesh.set_weight(p, r.old_weight);
+}
 
 double cell_score(const Mesh& mesh, int cell, Criterion criterion) {
   std::array<Vec3<double>, 4> v;

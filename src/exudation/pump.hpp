@@ -78,9 +78,13 @@ struct PumpTrajectory {
 /// Sweeps the weight of vertex p over [w, t_max] in the mesh, w its current weight (0 in the
 /// papers' single pass; a repeated pass continues upward from the weight it has), for
 /// FT = double, Exact or Certified.
+/// `watched` (the polish mode, BEYOND THE PAPERS): cells of the mesh not incident to p whose
+/// scores also count in every interval's height until the sweep absorbs them: after
+/// reset_weight_to_zero, the cells of the triangulation without p that a weight of p below
+/// its old one leaves in the mesh.
 template <class FT>
 PumpTrajectory<FT> pump_vertex(const Mesh& mesh, int p, const FT& t_max, Criterion criterion,
-                               bool record_lifetimes = false);
+                               bool record_lifetimes = false, const std::vector<int>* watched = nullptr);
 
 /// A double strictly inside the open interval (lo, hi) of exact end points (the midpoint
 /// when it is strictly inside, else the double next above lo), or nullopt if none exists.
@@ -100,6 +104,31 @@ std::vector<int> absorbed_cells(const PumpTrajectory<FT>& tr, int steps) {
   for (int i = 0; i < steps && i < static_cast<int>(tr.steps.size()); ++i) out.push_back(tr.steps[i].cell);
   return out;
 }
+
+/// The star's height at p's current weight: the minimum score over the cells incident to p
+/// (FT = double or Certified).
+template <class FT>
+FT star_height(const Mesh& mesh, int p, Criterion criterion);
+
+/// BEYOND THE PAPERS (the polish mode of exude): p's weight set back to 0, so that a sweep
+/// can start from 0 again (the papers' pump only goes up from the current weight).  The
+/// triangulation without p inside p's star is the part of the regular triangulation of the
+/// star's link vertices that fills the star (triangulation/local_regular.hpp); C(0) are its
+/// cells with critical weight < 0 (exact); the star at weight 0 is the cone over C(0)'s
+/// boundary.  Returns what undo_reset needs, or nullopt (mesh unchanged) when the star
+/// touches a wall or its link is degenerate (a link facet missing from the link's regular
+/// triangulation).
+struct WeightReset {
+  std::vector<int> cells;                ///< the cells now filling p's old star
+  std::vector<int> released;             ///< those of them not incident to p (outside C(0))
+  std::vector<PeriodicCell> old_star;    ///< p's star before the reset, in p's frame
+  double old_weight = 0;
+  std::map<std::array<Ref, 3>, std::pair<int, Offset>> outside;  ///< link facet -> (outer cell, shift)
+};
+std::optional<WeightReset> reset_weight_to_zero(Mesh& mesh, int p);
+/// Puts back p's star and weight from before reset_weight_to_zero (nothing else may have
+/// changed in between).
+void undo_reset(Mesh& mesh, int p, const WeightReset& reset);
 
 /// The criterion's score of a live cell of the mesh, in double (for schedules).
 double cell_score(const Mesh& mesh, int cell, Criterion criterion);
