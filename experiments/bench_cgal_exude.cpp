@@ -50,6 +50,7 @@
 #include <cstring>
 #include <exception>
 #include <limits>
+#include <map>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -195,6 +196,21 @@ int main(int argc, char** argv) {
     }
 
     const Figures before = measure(c3t3);
+    // N(p)^2 (nearest other point, from the edges of the weight-0, i.e. Delaunay, triangulation)
+    // to report how much of the Weight Property [0.45] CGAL's final weights use (CGAL caps a
+    // weight by the nearest vertex of the current star and may choose a midpoint beyond it).
+    std::map<Tr::Vertex_handle, double> nn2;
+    for (auto c = tr.cells_begin(); c != tr.cells_end(); ++c) {
+      const Tr::Tetrahedron t = tr.tetrahedron(c);
+      for (int i = 0; i < 4; ++i)
+        for (int j = i + 1; j < 4; ++j) {
+          const double d2 = CGAL::to_double(CGAL::squared_distance(t[i], t[j]));
+          for (const int k : {i, j}) {
+            auto it = nn2.emplace(c->vertex(k), d2).first;
+            it->second = std::min(it->second, d2);
+          }
+        }
+    }
 
     // ---- the exudation alone ----
     const double cpu_exude = cpu_seconds();
@@ -205,6 +221,13 @@ int main(int argc, char** argv) {
     const double exude_cpu_seconds = cpu_seconds() - cpu_exude;
 
     const Figures after = measure(c3t3);
+    double max_usage = 0;
+    std::size_t over = 0;
+    for (const auto& [v, d2] : nn2) {
+      const double usage = CGAL::to_double(tr.point(v).weight()) / (0.45 * 0.45 * d2);
+      max_usage = std::max(max_usage, usage);
+      over += usage > 1;
+    }
     bool valid = true;
     if (validate) valid = tr.is_valid();
     const double total_seconds = seconds_since(t_total);
@@ -219,11 +242,12 @@ int main(int argc, char** argv) {
           "\"min_sine_dihedral_after_deg_cgal\": %.17g, \"below5_before\": %zu, "
           "\"below5_after\": %zu, \"flat_before\": %zu, \"flat_after\": %zu, "
           "\"return_code\": \"%s\", \"seconds_triangulation\": %.6f, \"seconds\": %.6f, "
-          "\"seconds_cpu\": %.6f, \"seconds_total\": %.6f%s}\n",
+          "\"seconds_cpu\": %.6f, \"seconds_total\": %.6f, \"max_weight_usage_omega045\": %.6f, "
+          "\"weights_above_omega045\": %zu%s}\n",
           CGAL_VERSION_STR, points_path.c_str(), pts.size(), vertices, before.cells,
           after.cells, before.min_sine_deg, after.min_sine_deg, before.min_sine_deg_cgal,
           after.min_sine_deg_cgal, before.below5, after.below5, before.flat, after.flat,
-          to_string(rc), build_seconds, exude_seconds, exude_cpu_seconds, total_seconds,
+          to_string(rc), build_seconds, exude_seconds, exude_cpu_seconds, total_seconds, max_usage, over,
           validate ? (valid ? ", \"valid\": true" : ", \"valid\": false") : "");
     } else {
       std::printf("CGAL %s exude_periodic_3_mesh_3 (sliver_bound 0, no time limit, sequential)\n",
@@ -236,6 +260,7 @@ int main(int argc, char** argv) {
                   after.min_sine_deg_cgal);
       std::printf("  cells < 5 deg         %zu -> %zu\n", before.below5, after.below5);
       std::printf("  return code           %s\n", to_string(rc));
+      std::printf("  weight usage          max P^2/(0.45^2 N(p)^2) = %.4f, %zu vertices above 1\n", max_usage, over);
       std::printf("  triangulation         %.3f s\n", build_seconds);
       std::printf("  exudation             %.3f s (CPU %.3f s)\n", exude_seconds, exude_cpu_seconds);
       std::printf("  total                 %.3f s\n", total_seconds);

@@ -2,23 +2,25 @@
 # SPDX-License-Identifier: MIT
 # Head-to-head of issue 5 ("Measure: versus CGAL"): one periodic point set, exuded by CGAL's
 # periodic exuder (bench_cgal_exude: exude_periodic_3_mesh_3, sequential, sliver_bound 0) and
-# by sliverkit (sliverkit exude --criterion sine --order worst-first, --check none and
+# by sliverkit (sliverkit exude --criterion sine --order worst-first (or --order O, --polish), --check none and
 # --check cross), one after the other in one run on the identical file; prints a markdown
 # table with the exudation times, min sine dihedral (CGAL's convention) before/after, cells
 # below 5 deg after, and the speed ratios CGAL/sliverkit.
 #
 # Usage: experiments/exude_vs_cgal.sh [--n N] [--rho0 R] [--seed S] [--build DIR]
-#                                     [--work DIR] [--omega0 W] [--no-cgal]
+#                                     [--work DIR] [--omega0 W] [--order O] [--polish] [--no-cgal]
 #   --build DIR  build directory holding `sliverkit` and `bench_cgal_exude` (default: build)
 #   --work DIR   where the point file and the JSON outputs go (default: a fresh temp dir,
 #                kept and printed at the end)
 #   --omega0 W   passed to sliverkit exude (default: sliverkit's own default)
+#   --order O    sliverkit's vertex order (default worst-first; random uses --seed S)
+#   --polish     also pass --polish (beyond the papers: monotone ascent on the global minimum)
 #   --no-cgal    skip the CGAL run (e.g. to re-time sliverkit alone)
 # Needs only bash, awk, sed, grep (no python, no jq): the JSON numbers are read with a small
 # awk scanner that looks at top-level keys only.
 set -u -o pipefail
 
-n=1000 rho0=2 seed=1 build="" work="" omega0="" run_cgal=1
+n=1000 rho0=2 seed=1 build="" work="" omega0="" order=worst-first polish=0 run_cgal=1
 usage() { sed -n '2,/^$/s/^# \{0,1\}//p' "$0" | sed -n '/^Usage/,$p' >&2; exit 2; }
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -28,6 +30,8 @@ while [ $# -gt 0 ]; do
     --build) build="${2:?}"; shift 2 ;;
     --work) work="${2:?}"; shift 2 ;;
     --omega0) omega0="${2:?}"; shift 2 ;;
+    --order) order="${2:?}"; shift 2 ;;
+    --polish) polish=1; shift ;;
     --no-cgal) run_cgal=0; shift ;;
     -h|--help) usage ;;
     *) echo "exude_vs_cgal.sh: unknown argument '$1'" >&2; usage ;;
@@ -132,8 +136,9 @@ declare -A sk_ok=()
 modes=(none cross)
 if [ "$sk_available" = 1 ]; then
   for mode in "${modes[@]}"; do
-    args=(exude --points "$pts" --criterion sine --order worst-first --check "$mode" --json)
+    args=(exude --points "$pts" --criterion sine --order "$order" --seed "$seed" --check "$mode" --json)
     [ -n "$omega0" ] && args+=(--omega0 "$omega0")
+    [ "$polish" = 1 ] && args+=(--polish)
     echo "# sliverkit: $sk ${args[*]}" >&2
     if "$sk" "${args[@]}" >"$work/sliverkit_$mode.json" 2>"$work/sliverkit_$mode.err"; then sk_ok[$mode]=1
     else sk_ok[$mode]=0; echo "exude_vs_cgal.sh: sliverkit exude --check $mode failed:" >&2; tail -5 "$work/sliverkit_$mode.err" >&2; fi
@@ -165,7 +170,7 @@ if [ "$sk_available" = 1 ]; then
     f="$work/sliverkit_$mode.json"
     if [ "${sk_ok[$mode]}" = 1 ]; then
       sk_s[$mode]="$(json_get "$f" seconds)"; sk_after[$mode]="$(json_get "$f" min_sine_dihedral_after_deg)"
-      echo "| sliverkit exude | sine, worst-first, --check $mode | $(or_na "$(json_get "$f" vertices)") | $(fmt "${sk_s[$mode]}") | $(fmt "$(json_get "$f" min_sine_dihedral_before_deg)") | $(fmt "${sk_after[$mode]}") | $(or_na "$(sk_below5 "$f")") | $(ratio "$cg_s" "${sk_s[$mode]}") |"
+      echo "| sliverkit exude | sine, $order$([ "$polish" = 1 ] && echo ' + polish'), --check $mode | $(or_na "$(json_get "$f" vertices)") | $(fmt "${sk_s[$mode]}") | $(fmt "$(json_get "$f" min_sine_dihedral_before_deg)") | $(fmt "${sk_after[$mode]}") | $(or_na "$(sk_below5 "$f")") | $(ratio "$cg_s" "${sk_s[$mode]}") |"
     else
       echo "| sliverkit exude | --check $mode: failed (see $work/sliverkit_$mode.err) | | | | | | |"
     fi
@@ -190,6 +195,7 @@ fi
 if [ "$cgal_ok" = 1 ]; then
   f="$work/cgal.json"
   echo "- CGAL: cells $(json_get "$f" cells_before) -> $(json_get "$f" cells_after), cells < 5 deg $(json_get "$f" below5_before) -> $(json_get "$f" below5_after), return code $(json_get "$f" return_code), exudation CPU $(fmt "$(json_get "$f" seconds_cpu)") s, triangulation $(fmt "$(json_get "$f" seconds_triangulation)") s, total $(fmt "$(json_get "$f" seconds_total)") s"
+  echo "- CGAL's final weights against the Weight Property [0.45] that sliverkit keeps: max P^2/(0.45^2 N(p)^2) = $(fmt "$(json_get "$f" max_weight_usage_omega045)" 2), $(or_na "$(json_get "$f" weights_above_omega045)") vertices above 1 (sliverkit: at most 1, checked exactly)"
 fi
 echo "- files: $work"
 [ "$run_cgal" = 0 ] || [ "$cgal_ok" = 1 ] || exit 1
