@@ -11,6 +11,7 @@
 #include "exudation/pump.hpp"
 #include "geometry/existence_interval.hpp"
 #include "pointsets/generators.hpp"
+#include "quality/tetra_quality.hpp"
 #include "support/seed.hpp"
 #include "triangulation/periodic_triangulation.hpp"
 #include "triangulation/refine.hpp"
@@ -19,6 +20,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <optional>
 #include <set>
 
 using namespace sliverkit;
@@ -282,4 +284,113 @@ TEST_CASE("snapshots do not depend on CGAL's internal cell order", "[triangulati
     REQUIRE(a.cells[c].offset == b.cells[c].offset);
     REQUIRE(a.cells[c].neighbor == b.cells[c].neighbor);
   }
+}
+
+namespace {
+
+/// The exact minimum of the criterion's score over the mesh's cells (sine: sin^2 of the
+/// smallest folded dihedral; sigma: sigma^2), from exact coordinates.
+Exact exact_min_score(const Mesh& mesh, Criterion crit) {
+  const auto snap = mesh.snapshot();
+  std::optional<Exact> best;
+  for (const auto& c : snap.cells) {
+    std::array<geometry::Vec3<Exact>, 4> v;
+    for (int i = 0; i < 4; ++i) v[i] = snap.exact_point(c, i);
+    const auto q = quality::tetra_quality(v);
+    REQUIRE(q);
+    const Exact s = crit == Criterion::sigma ? Exact(q->sigma.square)
+                                             : Exact(q->min_dihedral(quality::DihedralConvention::folded).sin2);
+    if (!best || s < *best) best = s;
+  }
+  return *best;
+}
+
+}  // namespace
+
+TEST_CASE("reset_weight_to_zero (beyond the papers) gives the regular triangulation with p at weight 0; undo restores it",
+          "[exudation][polish]") {
+  const auto pts = refined_points(sliverkit::testing::test_seed("reset_weight"), 150);
+  const auto del = triangulation::periodic_delaunay(pts);
+  const auto nn2 = triangulation::nearest_neighbour_distance2(del);
+  ExudeOptions o;
+  o.criterion = Criterion::sine;
+  Mesh mesh(del);
+  const auto r = exude(mesh, nn2, o);
+  size_t tried = 0;
+  for (int p = 0; p < static_cast<int>(pts.size()) && tried < 12; ++p) {
+    if (r.weights[p] == 0) continue;
+    ++tried;
+    const auto before = mesh.snapshot();
+    const auto reset = reset_weight_to_zero(mesh, p);
+    REQUIRE(reset);
+    CHECK(mesh.weight(p) == 0);
+    std::vector<double> w0 = r.weights;
+    w0[p] = 0;
+    const auto at0 = mesh.snapshot();
+    INFO("vertex " << p);
+    REQUIRE(triangulation::is_regular_exact(at0).ok);
+    REQUIRE(triangulation::same_cells(at0, triangulation::periodic_regular(pts, w0)));
+    // The kept cells of the triangulation without p are not incident to p.
+    for (int c : reset->released) CHECK(mesh.index_of(c, p) < 0);
+    undo_reset(mesh, p, *reset);
+    CHECK(mesh.weight(p) == r.weights[p]);
+    const auto after = mesh.snapshot();
+    REQUIRE(triangulation::is_regular_exact(after).ok);
+    REQUIRE(triangulation::same_cells(after, before));
+  }
+  CHECK(tried == 12);
+}
+
+TEST_CASE("polish (beyond the papers): the global minimum never decreases, the result is exactly valid and reproducible",
+          "[exudation][polish]") {
+  const std::uint64_t seed = sliverkit::testing::test_seed("exude_polish");
+  for (std::uint64_t k = 0; k < 3; ++k) {
+    const auto pts = refined_points(seed + k, 150);
+    const auto del = triangulation::periodic_delaunay(pts);
+    const auto nn2 = triangulation::nearest_neighbour_distance2(del);
+    for (auto crit : {Criterion::sine, Criterion::sigma}) {
+      INFO("seed " << seed + k << ", criterion " << to_string(crit));
+      ExudeOptions o;
+      o.criterion = crit;
+      o.order = Order::random;
+      o.seed = seed + k;
+      Mesh plain(del);
+      const auto r0 = exude(plain, nn2, o);
+      CHECK(r0.polish_attempts == 0);
+      o.polish = true;
+      o.polish_cells = 30;
+      Mesh polished(del), again(del);
+      const auto r1 = exude(polished, nn2, o);
+      const auto r2 = exude(again, nn2, o);
+      REQUIRE(r1.weights == r2.weights);  // bit for bit
+      CHECK(r1.polish_attempts > 0);
+      CHECK(r1.counters.accept == r1.polish_attempts);  // every accept decision compared (cross)
+      CHECK(r1.counters.exact_invariant_violations == 0);
+      CHECK(exact_min_score(polished, crit) >= exact_min_score(plain, crit));
+      require_valid_exudation(polished, pts, del, r1.weights);
+      // Certified decisions are the exact ones: --check exact takes the same decisions.
+      o.check = Check::exact;
+      Mesh exact(del);
+      const auto r3 = exude(exact, nn2, o);
+      CHECK(r3.weights == r1.weights);
+    }
+  }
+}
+
+TEST_CASE("polish with --check none stays exactly valid", "[exudation][polish]") {
+  const auto pts = refined_points(sliverkit::testing::test_seed("exude_polish_none"), 150);
+  const auto del = triangulation::periodic_delaunay(pts);
+  const auto nn2 = triangulation::nearest_neighbour_distance2(del);
+  ExudeOptions o;
+  o.criterion = Criterion::sine;
+  o.order = Order::worst_first;
+  o.check = Check::none;
+  Mesh plain(del);
+  exude(plain, nn2, o);
+  o.polish = true;
+  Mesh m(del);
+  const auto r = exude(m, nn2, o);
+  CHECK(r.polish_attempts > 0);
+  require_valid_exudation(m, pts, del, r.weights);
+  CHECK(exact_min_score(m, o.criterion) >= exact_min_score(plain, o.criterion));
 }
