@@ -307,7 +307,7 @@ Exact exact_min_score(const Mesh& mesh, Criterion crit) {
 
 }  // namespace
 
-TEST_CASE("reset_weight_to_zero (beyond the papers) gives the regular triangulation with p at weight 0; undo restores it",
+TEST_CASE("reset_weight_to_zero (beyond the papers) gives the regular triangulation with p at weight 0, and undo restores it",
           "[exudation][polish]") {
   const auto pts = refined_points(sliverkit::testing::test_seed("reset_weight"), 150);
   const auto del = triangulation::periodic_delaunay(pts);
