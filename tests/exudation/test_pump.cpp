@@ -288,6 +288,20 @@ TEST_CASE("snapshots do not depend on CGAL's internal cell order", "[triangulati
 
 namespace {
 
+/// A refined random periodic set with its Delaunay triangulation and N(p)^2.
+struct PeriodicSet {
+  std::vector<geometry::Vec3<double>> pts;
+  triangulation::PeriodicMesh del;
+  std::vector<Exact> nn2;
+};
+PeriodicSet periodic_set(std::uint64_t seed, size_t n) {
+  PeriodicSet s;
+  s.pts = refined_points(seed, n);
+  s.del = triangulation::periodic_delaunay(s.pts);
+  s.nn2 = triangulation::nearest_neighbour_distance2(s.del);
+  return s;
+}
+
 /// The exact minimum of the criterion's score over the mesh's cells (sine: sin^2 of the
 /// smallest folded dihedral; sigma: sigma^2), from exact coordinates.
 Exact exact_min_score(const Mesh& mesh, Criterion crit) {
@@ -309,9 +323,7 @@ Exact exact_min_score(const Mesh& mesh, Criterion crit) {
 
 TEST_CASE("reset_weight_to_zero (beyond the papers) gives the regular triangulation with p at weight 0, and undo restores it",
           "[exudation][polish]") {
-  const auto pts = refined_points(sliverkit::testing::test_seed("reset_weight"), 150);
-  const auto del = triangulation::periodic_delaunay(pts);
-  const auto nn2 = triangulation::nearest_neighbour_distance2(del);
+  const auto [pts, del, nn2] = periodic_set(sliverkit::testing::test_seed("reset_weight"), 150);
   ExudeOptions o;
   o.criterion = Criterion::sine;
   Mesh mesh(del);
@@ -345,9 +357,7 @@ TEST_CASE("polish (beyond the papers): the global minimum never decreases, the r
           "[exudation][polish]") {
   const std::uint64_t seed = sliverkit::testing::test_seed("exude_polish");
   for (std::uint64_t k = 0; k < 3; ++k) {
-    const auto pts = refined_points(seed + k, 150);
-    const auto del = triangulation::periodic_delaunay(pts);
-    const auto nn2 = triangulation::nearest_neighbour_distance2(del);
+    const auto [pts, del, nn2] = periodic_set(seed + k, 150);
     for (auto crit : {Criterion::sine, Criterion::sigma}) {
       INFO("seed " << seed + k << ", criterion " << to_string(crit));
       ExudeOptions o;
@@ -378,9 +388,7 @@ TEST_CASE("polish (beyond the papers): the global minimum never decreases, the r
 }
 
 TEST_CASE("polish with --check none stays exactly valid", "[exudation][polish]") {
-  const auto pts = refined_points(sliverkit::testing::test_seed("exude_polish_none"), 150);
-  const auto del = triangulation::periodic_delaunay(pts);
-  const auto nn2 = triangulation::nearest_neighbour_distance2(del);
+  const auto [pts, del, nn2] = periodic_set(sliverkit::testing::test_seed("exude_polish_none"), 150);
   ExudeOptions o;
   o.criterion = Criterion::sine;
   o.order = Order::worst_first;
