@@ -271,9 +271,10 @@ ExudeResult exude(Mesh& mesh, const std::vector<Exact>& nn2, const ExudeOptions&
   if (o.polish) {
     // BEYOND THE PAPERS: monotone coordinate ascent on the global minimum.  A re-pump of p
     // sweeps its whole weight range from 0 (lower weights too: reset_weight_to_zero) and is
-    // kept only if the new star's minimum is strictly above the current star's (decided
-    // exactly unless --check none); otherwise p's star and weight are put back.  Cells
-    // outside p's star do not change, so the global minimum never decreases.
+    // kept only if the minimum over the cells it changes (the new star, and the cells of the
+    // triangulation without p that a lower weight leaves in the mesh) is strictly above the
+    // current star's minimum (decided exactly unless --check none); otherwise p's star and
+    // weight are put back.  No other cell changes, so the global minimum never decreases.
     const auto polish_one = [&](int p) -> std::vector<int> {
       ++r.polish_attempts;
       std::optional<Certified> h;
@@ -312,23 +313,25 @@ ExudeResult exude(Mesh& mesh, const std::vector<Exact>& nn2, const ExudeOptions&
       ++r.polish_improved;
       return apply(p, d);
     };
-    // Rounds over the cells below a bound (the worst ones), until a round leaves the global
-    // minimum where it was.
-    for (;;) {
-      double worst = HUGE_VAL;
+    // Rounds over the cells below a bound (the polish_cells worst ones), until a round
+    // leaves the global minimum where it was.
+    const auto live_scores = [&] {
       std::vector<double> scores;
       for (size_t c = 0; c < mesh.cell_slots(); ++c)
         if (mesh.alive(static_cast<int>(c))) scores.push_back(cell_score(mesh, static_cast<int>(c), o.criterion));
-      const size_t k = std::min(scores.size() - 1, static_cast<size_t>(o.polish_cells));
+      return scores;
+    };
+    for (;;) {
+      std::vector<double> scores = live_scores();
+      const size_t k = std::min(scores.size() - 1, o.polish_cells);
       std::nth_element(scores.begin(), scores.begin() + k, scores.end());
       const double bound = scores[k];
-      worst = *std::min_element(scores.begin(), scores.begin() + k + 1);
+      const double worst = *std::min_element(scores.begin(), scores.begin() + k + 1);
       const size_t improved = r.polish_improved;
       worst_cell_loop(polish_one, bound, 20 * mesh.data().points.size() + 100);
       ++r.polish_rounds;
-      double now = HUGE_VAL;
-      for (size_t c = 0; c < mesh.cell_slots(); ++c)
-        if (mesh.alive(static_cast<int>(c))) now = std::min(now, cell_score(mesh, static_cast<int>(c), o.criterion));
+      scores = live_scores();
+      const double now = *std::min_element(scores.begin(), scores.end());
       if (r.polish_improved == improved || !(now > worst) || r.polish_rounds >= 10) break;
     }
   }

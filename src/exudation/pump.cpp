@@ -140,6 +140,15 @@ std::array<Ref, 4> cell_refs(const Mesh& mesh, int c, const Offset& shift) {
   return r;
 }
 
+/// The facet of a cell opposite slot `without`, as its vertex copies in sorted order.
+std::array<Ref, 3> facet_key(const std::array<Ref, 4>& refs, int without) {
+  std::array<Ref, 3> k;
+  for (int i = 0, n = 0; i < 4; ++i)
+    if (i != without) k[n++] = refs[i];
+  std::sort(k.begin(), k.end());
+  return k;
+}
+
 /// pi(p, c) = |p - z_c|^2 - Z_c^2 for the orthosphere (z_c, Z_c^2) of the cell with vertex
 /// copies `refs` (p's frame): with e_i = x_i - p and c_i = |e_i|^2 - w_i, (y = z - p, kappa)
 /// solves 2 e_i . y - kappa = c_i.
@@ -296,14 +305,6 @@ class Sweep {
     }
   };
 
-  static std::array<Ref, 3> facet_key(const std::array<Ref, 4>& refs, int without) {
-    std::array<Ref, 3> k;
-    for (int i = 0, n = 0; i < 4; ++i)
-      if (i != without) k[n++] = refs[i];
-    std::sort(k.begin(), k.end());
-    return k;
-  }
-
   FT score(const std::array<Ref, 4>& cone) {
     if constexpr (std::is_same_v<FT, Certified>) {
       std::array<Vec3<FastInterval>, 4> vi;
@@ -450,11 +451,9 @@ namespace {
 using FacetKey = std::array<Ref, 3>;
 
 FacetKey facet_key_of(const PeriodicCell& c, int without) {
-  FacetKey key;
-  for (int j = 0, m = 0; j < 4; ++j)
-    if (j != without) key[m++] = {c.vertex[j], c.offset[j]};
-  std::sort(key.begin(), key.end());
-  return key;
+  std::array<Ref, 4> refs;
+  for (int j = 0; j < 4; ++j) refs[j] = {c.vertex[j], c.offset[j]};
+  return facet_key(refs, without);
 }
 
 /// Replaces the cells `removed` (a region around p: its star, or what reset_weight_to_zero
@@ -599,14 +598,6 @@ int apex_side(const std::array<Ref, 4>& cell, int i) {
   return parity;
 }
 
-FacetKey sorted_facet(const std::array<Ref, 4>& cell, int i) {
-  FacetKey k;
-  for (int j = 0, m = 0; j < 4; ++j)
-    if (j != i) k[m++] = cell[j];
-  std::sort(k.begin(), k.end());
-  return k;
-}
-
 PeriodicCell cell_of(const std::array<Ref, 4>& refs) {
   PeriodicCell c;
   for (int i = 0; i < 4; ++i) {
@@ -630,7 +621,7 @@ std::optional<WeightReset> reset_weight_to_zero(Mesh& mesh, int p) {
     const int ip = mesh.index_of(s, p);
     for (int i = 0; i < 4; ++i)
       if (mesh.cell(s).neighbor[i] == kWall) return std::nullopt;  // bounded domains: not here
-    const FacetKey key = sorted_facet(refs, ip);
+    const FacetKey key = facet_key(refs, ip);
     r.outside[key] = {mesh.cell(s).neighbor[ip], mesh.neighbour_shift(s, ds, ip, mesh.cell(s).neighbor[ip])};
     link_side[key] = apex_side(refs, ip);
     for (int i = 0; i < 4; ++i)
@@ -652,7 +643,7 @@ std::optional<WeightReset> reset_weight_to_zero(Mesh& mesh, int p) {
   for (const auto& t : *tets) {
     std::array<Ref, 4> c;
     for (int i = 0; i < 4; ++i) c[i] = link[t[i]];
-    for (int i = 0; i < 4; ++i) by_facet[sorted_facet(c, i)].push_back({static_cast<int>(cells.size()), i});
+    for (int i = 0; i < 4; ++i) by_facet[facet_key(c, i)].push_back({static_cast<int>(cells.size()), i});
     cells.push_back(c);
   }
   // Flood fill from the link facets (each a facet of the local triangulation, the hole on
@@ -672,7 +663,7 @@ std::optional<WeightReset> reset_weight_to_zero(Mesh& mesh, int p) {
     const int c = stack.back();
     stack.pop_back();
     for (int i = 0; i < 4; ++i) {
-      const FacetKey key = sorted_facet(cells[c], i);
+      const FacetKey key = facet_key(cells[c], i);
       if (link_side.count(key)) continue;
       const auto& sides = by_facet.at(key);
       if (sides.size() != 2) return std::nullopt;  // the hole leaks to the hull: inconsistent
@@ -700,7 +691,7 @@ std::optional<WeightReset> reset_weight_to_zero(Mesh& mesh, int p) {
       continue;
     }
     for (int i = 0; i < 4; ++i) {
-      const auto& sides = by_facet.at(sorted_facet(cells[c], i));
+      const auto& sides = by_facet.at(facet_key(cells[c], i));
       bool interior = false;
       for (const auto& [n, j] : sides) interior |= n != static_cast<int>(c) && in_c0[n];
       if (interior) continue;
