@@ -16,7 +16,7 @@
 //       verifies surfaces (any format CGAL reads: OFF, PLY, STL, OBJ) and prints the report.
 //   make_datasets list
 //       the data sets, one a line: name, source, target vertices.
-//   make_datasets remesh IN OUT TARGET
+//   make_datasets remesh IN OUT TARGET [ITERATIONS RELAXATION_STEPS]
 //       isotropic remeshing (as build does: 10 iterations, 3 relaxation steps) of a verified
 //       surface IN to about TARGET vertices, written to OUT (verify it with check).
 //   make_datasets skin W FILE
@@ -39,6 +39,7 @@
 // deterministic (checked by datasets.sh --verify-determinism: same bytes twice).  Coordinates
 // are written with 17 significant digits (round-trip exact).
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <set>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/Skin_surface_3.h>
@@ -594,7 +595,12 @@ Mesh cube_jittered(const Mesh& good, double h, std::string& log) {
 /// angle 2 pi u', onto the closest point of the surface being remeshed (AABB tree); the move is
 /// halved (twice at most, else the vertex stays) while one of its incident triangles would
 /// tilt by more than 60 degrees from its ToothB normal, become degenerate or get r/l > 3.5
-/// (the paper's ToothA has max r/l 3.40).  If the result is
+/// (the paper's ToothA has max r/l 3.40), or while it would put a vertex inside the equator
+/// sphere of a triangle nearby (three rings; CGAL's exact side_of_bounded_sphere): ToothA
+/// stays a protected boundary like ToothB (the paper's ToothA and ToothB have the same vertex
+/// count in their B rows: neither needed splitting).  Without that check, bisection of the
+/// unprotected triangles cascaded at a few spots (edges down to 1e-2 of the mean).  If the
+/// result is
 /// still not a valid surface (a self-intersection), the amplitude is halved (at most 4 times).
 Mesh jittered(const Mesh& good, const Mesh& surface, double amplitude, std::uint64_t seed,
               std::string& log) {
@@ -629,6 +635,31 @@ Mesh jittered(const Mesh& good, const Mesh& surface, double amplitude, std::uint
         ++deg;
       }
       mean /= deg;
+      // the vertices within three rings of v, and the faces they span
+      std::set<vertex_descriptor> ring{v};
+      for (int k = 0; k < 3; ++k) {
+        std::vector<vertex_descriptor> grow(ring.begin(), ring.end());
+        for (vertex_descriptor u : grow)
+          for (vertex_descriptor w : CGAL::vertices_around_target(u, m)) ring.insert(w);
+      }
+      std::set<face_descriptor> near_faces;
+      for (vertex_descriptor u : ring)
+        for (face_descriptor g : CGAL::faces_around_target(halfedge(u, m), m))
+          if (g != Mesh::null_face()) near_faces.insert(g);
+      const auto protected_near = [&]() {
+        for (face_descriptor g : near_faces) {
+          halfedge_descriptor h = halfedge(g, m);
+          const vertex_descriptor a = source(h, m), b = target(h, m), c = target(next(h, m), m);
+          const bool incident_to_v = a == v || b == v || c == v;
+          for (vertex_descriptor u : ring) {
+            if (u == a || u == b || u == c || (!incident_to_v && u != v)) continue;
+            if (CGAL::side_of_bounded_sphere(m.point(a), m.point(b), m.point(c), m.point(u)) ==
+                CGAL::ON_BOUNDED_SIDE)
+              return false;
+          }
+        }
+        return true;
+      };
       const double r = amplitude * mean * unit(rng), phi = 2 * M_PI * unit(rng);
       const Point p0 = m.point(v);
       bool ok = false;
@@ -638,6 +669,7 @@ Mesh jittered(const Mesh& good, const Mesh& surface, double amplitude, std::uint
         ok = true;
         for (face_descriptor g : CGAL::faces_around_target(halfedge(v, m), m))
           if (g != Mesh::null_face() && !face_ok(m, g)) ok = false;
+        if (ok && !protected_near()) ok = false;
         if (ok && tries > 0) ++shortened;
       }
       if (!ok) {
@@ -673,10 +705,11 @@ struct Spec {
 };
 
 std::vector<Spec> specs() {
-  auto rp = [](std::size_t n, double sharp = 0) {
+  auto rp = [](std::size_t n, double sharp = 0, unsigned iterations = 10) {
     RemeshParams p;
     p.target_vertices = n;
     p.sharp_angle = sharp;
+    p.iterations = iterations;
     return p;
   };
   return {
@@ -684,7 +717,10 @@ std::vector<Spec> specs() {
       {"sphere", "sphere", "test shape", true, rp(1000)},
       {"torus", "torus", "test shape", true, rp(1500)},
       {"permutahedron_small", "skin:0.4", "Permutahedron (Table 1), small", true, rp(2000)},
-      {"permutahedron", "skin:0.4", "Permutahedron (Table 1)", false, rp(14287)},
+      // 15 iterations: with 10, one patch stayed poor (r/l 2.71, smallest angle 10.6 deg) and
+      // its equator spheres held neighbouring vertices; bisecting them cascaded (5 offending
+      // triangles, thousands of splits).  With 15: r/l at most 0.90, nothing to protect.
+      {"permutahedron", "skin:0.4", "Permutahedron (Table 1)", false, rp(14287, 0, 15)},
       {"permutahedron_shell", "skin:1.44", "Permutahedron with the issue's radius^2 1.44 (a shell)", false, rp(14287)},
       {"wheel_small", "pinion.off", "Wheel (Table 2), small", true, rp(2000, 60)},
       {"wheel", "pinion.off", "Wheel (Table 2)", false, rp(11525, 60)},
@@ -819,7 +855,7 @@ int cmd_check(const std::vector<std::string>& files) {
 void usage() {
   std::cerr << "usage: make_datasets build --out DIR [--cgal-data DIR] [--only NAME,...] [--small]\n"
                "       make_datasets check FILE...\n"
-               "       make_datasets remesh IN OUT TARGET\n"
+               "       make_datasets remesh IN OUT TARGET [ITERATIONS RELAXATION_STEPS]\n"
                "       make_datasets skin W FILE\n"
                "       make_datasets list\n";
 }
@@ -846,10 +882,14 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (cmd == "remesh") {  // isotropic remeshing of one verified surface to about TARGET vertices
-      if (argc != 5) throw InputError("remesh: IN OUT TARGET");
+      if (argc != 5 && argc != 7) throw InputError("remesh: IN OUT TARGET [ITERATIONS RELAXATION_STEPS]");
       Mesh in = read_surface_strict(argv[2]);
       RemeshParams p;
       p.target_vertices = std::size_t(std::atol(argv[4]));
+      if (argc == 7) {
+        p.iterations = unsigned(std::atol(argv[5]));
+        p.relaxation_steps = unsigned(std::atol(argv[6]));
+      }
       std::string log;
       Mesh m = remesh_to_target(in, p, log).mesh;
       std::cerr << log << "\n";

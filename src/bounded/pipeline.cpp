@@ -92,6 +92,51 @@ std::vector<Exact> boundary_weight_caps(const BoundedMesh& m, const EquatorSpher
   return caps;
 }
 
+ExudationStage exudation_stage(const BoundedMesh& R, const EquatorSpheres& spheres, const std::vector<Exact>& nn2,
+                               const PipelineOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  ExudationStage x;
+  const std::vector<Exact> caps = boundary_weight_caps(R, spheres, nn2, o.omega0);
+  exudation::Mesh mesh(R.mesh);
+  exudation::ExudeOptions eo;
+  eo.omega0 = o.omega0;
+  eo.criterion = o.criterion;
+  eo.order = o.order;
+  eo.check = o.check;
+  eo.seed = o.seed;
+  eo.weight_cap = &caps;
+  const auto say = [&](const std::string& s) {
+    if (o.progress) o.progress(s);
+  };
+  if (o.progress)
+    eo.progress = [&](size_t done, size_t total) {
+      if (done % 20000 == 0 || done == total) say("X: " + std::to_string(done) + " / " + std::to_string(total) + " pumped");
+    };
+  x.exude = exudation::exude(mesh, nn2, eo);
+  x.mesh = R;
+  x.mesh.mesh = mesh.snapshot();
+  x.seconds = since(t0);
+  say("X: " + std::to_string(x.exude.changed) + " weights changed, " + std::to_string(x.mesh.mesh.cells.size()) +
+      " tetrahedra, " + std::to_string(x.exude.counters.mismatches()) + " mismatches in " +
+      std::to_string(x.exude.counters.total()) + " decisions");
+  x.valid = validate_stage(x.mesh);
+  x.stats = stage_statistics(x.mesh, o.keep_cells);
+  // The boundary limits and the Weight Property, exactly, for every vertex.
+  const Exact w0 = Exact(o.omega0) * Exact(o.omega0);
+  auto& lim = x.limits;
+  lim.vertices = x.mesh.mesh.points.size();
+  for (size_t v = 0; v < lim.vertices; ++v) {
+    const Exact w(x.mesh.mesh.weights[v]);
+    if (caps[v] < w0 * nn2[v]) ++lim.capped_by_boundary;
+    if (sgn(w) < 0 || w > w0 * nn2[v]) ++lim.weight_property_violations;
+    if (sgn(w) > 0) {
+      ++lim.changed;
+      if (spheres.min_power(x.mesh.mesh.points[v], static_cast<int>(v), w) < w) ++lim.violations;
+    }
+  }
+  return x;
+}
+
 PipelineResult run_pipeline(const Surface& input, const PipelineOptions& o) {
   if (!(o.omega0 > 0 && o.omega0 < 0.5)) throw std::invalid_argument("omega0 must lie in (0, 1/2)");
   if (!(o.ratio >= std::sqrt(6.0) / 4)) throw std::invalid_argument("the ratio threshold must be at least sqrt(6)/4");
@@ -105,7 +150,7 @@ PipelineResult run_pipeline(const Surface& input, const PipelineOptions& o) {
   auto t0 = std::chrono::steady_clock::now();
   r.boundary = input;
   const size_t cap = o.max_splits > 0 ? o.max_splits : 10 * input.triangles.size() + 1000;
-  r.protection = protect(r.boundary, cap, delaunay_missing_faces);
+  r.protection = protect(r.boundary, cap, delaunay_missing_faces, o.progress);
   say(r.protection.summary());
   if (r.protection.unprotected > 0) throw SurfaceError(r.protection.summary());
   r.B = surface_row(r.boundary);
@@ -132,45 +177,23 @@ PipelineResult run_pipeline(const Surface& input, const PipelineOptions& o) {
       " tetrahedra");
   r.valid_R = validate_stage(r.R);
   r.stats_R = stage_statistics(r.R, o.keep_cells);
-  // X: sliver exudation with the boundary limits.
-  t0 = std::chrono::steady_clock::now();
+  // X: sliver exudation with the boundary limits (X keeps R's points and boundary).
   const std::vector<Exact> nn2 = dd.nearest_neighbour_distance2();
-  // One set of protecting spheres for the caps and the end-of-run check (X keeps R's points
-  // and boundary).
-  const EquatorSpheres spheres(r.R.mesh.points, r.R.boundary);
-  const std::vector<Exact> caps = boundary_weight_caps(r.R, spheres, nn2, o.omega0);
-  exudation::Mesh mesh(r.R.mesh);
-  exudation::ExudeOptions eo;
-  eo.omega0 = o.omega0;
-  eo.criterion = o.criterion;
-  eo.order = o.order;
-  eo.check = o.check;
-  eo.seed = o.seed;
-  eo.weight_cap = &caps;
-  if (o.progress)
-    eo.progress = [&](size_t done, size_t total) {
-      if (done % 20000 == 0 || done == total) say("X: " + std::to_string(done) + " / " + std::to_string(total) + " pumped");
-    };
-  r.exude = exudation::exude(mesh, nn2, eo);
-  r.X = r.R;
-  r.X.mesh = mesh.snapshot();
-  r.seconds_X = since(t0);
-  say("X: " + std::to_string(r.exude.changed) + " weights changed, " + std::to_string(r.X.mesh.cells.size()) +
-      " tetrahedra, " + std::to_string(r.exude.counters.mismatches()) + " mismatches in " +
-      std::to_string(r.exude.counters.total()) + " decisions");
-  r.valid_X = validate_stage(r.X);
-  r.stats_X = stage_statistics(r.X, o.keep_cells);
-  // The boundary limits and the Weight Property, exactly, for every vertex.
-  const Exact w0 = Exact(o.omega0) * Exact(o.omega0);
-  r.limits.vertices = r.X.mesh.points.size();
-  for (size_t v = 0; v < r.limits.vertices; ++v) {
-    const Exact w(r.X.mesh.weights[v]);
-    if (caps[v] < w0 * nn2[v]) ++r.limits.capped_by_boundary;
-    if (sgn(w) < 0 || w > w0 * nn2[v]) ++r.limits.weight_property_violations;
-    if (sgn(w) > 0) {
-      ++r.limits.changed;
-      if (spheres.min_power(r.X.mesh.points[v], static_cast<int>(v), w) < w) ++r.limits.violations;
-    }
+  ExudationStage X = exudation_stage(r.R, EquatorSpheres(r.R.mesh.points, r.R.boundary), nn2, o);
+  r.X = std::move(X.mesh);
+  r.exude = std::move(X.exude);
+  r.stats_X = std::move(X.stats);
+  r.valid_X = std::move(X.valid);
+  r.limits = X.limits;
+  r.seconds_X = X.seconds;
+  if (o.boundary_aware) {
+    // X+ (beyond the paper): the same R, shifted protecting spheres.
+    EquatorSpheres shifted(r.R.mesh.points, r.R.boundary);
+    const SphereShiftReport shift = shifted.shift_outward();
+    say("X+: " + std::to_string(shift.shifted) + " of " + std::to_string(shift.triangles) +
+        " protecting spheres shifted outward");
+    r.X_plus = exudation_stage(r.R, shifted, nn2, o);
+    r.X_plus->shift = shift;
   }
   r.seconds_total = since(t_all);
   return r;
@@ -193,6 +216,7 @@ std::string table_markdown(const PipelineResult& r) {
   row("I", r.I, r.stats_I, r.seconds_I);
   row("R", r.R, r.stats_R, r.seconds_R);
   row("X", r.X, r.stats_X, r.seconds_X);
+  if (r.X_plus) row("X+", r.X_plus->mesh, r.X_plus->stats, r.X_plus->seconds);
   os << "\n| | r/l 0–1 | 1–2 | 2–3 | 3–10 | ≥10 | ζ 0–5 | 5–10 | 10–20 | 20–40 | 40–71 |\n"
      << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   const auto dist = [&](const std::string& name, const quality::Statistics& s) {
@@ -205,6 +229,10 @@ std::string table_markdown(const PipelineResult& r) {
                                  {"X", &r.stats_X}}) {
     dist(std::string(name) + ", int", st->interior);
     dist(std::string(name) + ", bd", st->boundary);
+  }
+  if (r.X_plus) {
+    dist("X+, int", r.X_plus->stats.interior);
+    dist("X+, bd", r.X_plus->stats.boundary);
   }
   return os.str();
 }
@@ -230,11 +258,13 @@ std::string table_csv(const PipelineResult& r) {
     const StageStatistics* s;
     double secs;
   } stages[] = {{"I", &r.I, &r.stats_I, r.seconds_I}, {"R", &r.R, &r.stats_R, r.seconds_R}, {"X", &r.X, &r.stats_X, r.seconds_X}};
-  for (const auto& st : stages) {
-    line(st.name, "all", st.m->mesh.points.size(), st.s->all, st.secs);
-    line(st.name, "int", st.m->mesh.points.size(), st.s->interior, st.secs);
-    line(st.name, "bd", st.m->mesh.points.size(), st.s->boundary, st.secs);
-  }
+  const auto lines = [&](const char* name, const BoundedMesh& m, const StageStatistics& s, double secs) {
+    line(name, "all", m.mesh.points.size(), s.all, secs);
+    line(name, "int", m.mesh.points.size(), s.interior, secs);
+    line(name, "bd", m.mesh.points.size(), s.boundary, secs);
+  };
+  for (const auto& st : stages) lines(st.name, *st.m, *st.s, st.secs);
+  if (r.X_plus) lines("X+", r.X_plus->mesh, r.X_plus->stats, r.X_plus->seconds);
   return os.str();
 }
 

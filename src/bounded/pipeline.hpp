@@ -15,6 +15,7 @@
 #include "triangulation/validate.hpp"
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,9 @@ struct PipelineOptions {
   size_t max_splits = 0;           ///< protection: edge-split cap (0: 10 x the input's triangles + 1000)
   size_t max_insertions = 2000000; ///< R: sink cap
   bool keep_cells = false;         ///< keep per-cell measures (mesh files, figures)
+  /// Beyond the paper: also run X from the same R with shifted protecting spheres
+  /// (EquatorSpheres::shift_outward) and report it as X+ beside the paper's X.
+  bool boundary_aware = false;
   std::function<void(const std::string&)> progress;
 };
 
@@ -61,6 +65,21 @@ struct WeightLimitsReport {
   size_t changed = 0;                           ///< vertices with a positive weight
 };
 
+/// One run of X on R: the exuded mesh, its statistics and exact checks.
+struct ExudationStage {
+  BoundedMesh mesh;
+  exudation::ExudeResult exude;
+  StageStatistics stats;
+  StageValidation valid;
+  WeightLimitsReport limits;
+  SphereShiftReport shift;  ///< X+ only: how the protecting spheres were shifted
+  double seconds = 0;
+  bool ok() const {
+    return valid.ok() && limits.violations == 0 && limits.weight_property_violations == 0 &&
+           exude.counters.exact_invariant_violations == 0;
+  }
+};
+
 struct PipelineResult {
   Surface input, boundary;  ///< as read; after protection (B)
   ProtectionReport protection;
@@ -73,9 +92,13 @@ struct PipelineResult {
   StageValidation valid_I, valid_R, valid_X;
   WeightLimitsReport limits;
   double seconds_B = 0, seconds_I = 0, seconds_R = 0, seconds_X = 0, seconds_total = 0;
+  /// Beyond the paper (PipelineOptions::boundary_aware): X from the same R with shifted
+  /// protecting spheres.
+  std::optional<ExudationStage> X_plus;
   bool ok() const {
     return valid_I.ok() && valid_R.ok() && valid_X.ok() && limits.violations == 0 &&
-           limits.weight_property_violations == 0 && exude.counters.exact_invariant_violations == 0;
+           limits.weight_property_violations == 0 && exude.counters.exact_invariant_violations == 0 &&
+           (!X_plus || X_plus->ok());
   }
 };
 
@@ -84,6 +107,12 @@ struct PipelineResult {
 /// `spheres` are the protecting spheres of mesh.boundary over mesh.mesh.points.
 std::vector<Exact> boundary_weight_caps(const BoundedMesh& mesh, const EquatorSpheres& spheres,
                                         const std::vector<Exact>& nn2, double omega0);
+
+/// X on R under the boundary limits of `spheres` (the paper's equator spheres, or shifted
+/// ones for X+), with its statistics, exact validation and the exact check of the limits and
+/// the Weight Property for every vertex.
+ExudationStage exudation_stage(const BoundedMesh& R, const EquatorSpheres& spheres, const std::vector<Exact>& nn2,
+                               const PipelineOptions& options);
 
 /// Runs B -> I -> R -> X on a checked surface.  Throws SurfaceError when the boundary cannot
 /// be protected (the report says what is left).

@@ -76,10 +76,15 @@ Sphere<Exact> equator_sphere(const std::vector<Vec3<double>>& points, const Tria
 EquatorSpheres::EquatorSpheres(const std::vector<Vec3<double>>& points, const std::vector<Triangle>& triangles)
     : points_(points), triangles_(triangles) {
   spheres_.reserve(triangles.size());
+  for (const auto& t : triangles) spheres_.push_back(equator_sphere(points, t));
+  build_grid();
+}
+
+void EquatorSpheres::build_grid() {
+  radius_.clear();
   std::vector<double> diam;
-  for (const auto& t : triangles) {
-    spheres_.push_back(equator_sphere(points, t));
-    radius_.push_back(filtered(spheres_.back()).radius);
+  for (const auto& s : spheres_) {
+    radius_.push_back(filtered(s).radius);
     diam.push_back(2 * radius_.back());
   }
   if (!diam.empty()) {
@@ -91,6 +96,48 @@ EquatorSpheres::EquatorSpheres(const std::vector<Vec3<double>>& points, const st
     const auto f = filtered(spheres_[t]);
     grid_->insert(static_cast<int>(t), around(f.centre, f.radius));
   }
+}
+
+SphereShiftReport EquatorSpheres::shift_outward() {
+  SphereShiftReport rep;
+  rep.triangles = spheres_.size();
+  if (spheres_.empty()) return rep;
+  BoxGrid pg(spacing(points_));
+  for (size_t v = 0; v < points_.size(); ++v) pg.insert(static_cast<int>(v), Box{points_[v], points_[v]});
+  double shift_sum = 0;
+  for (size_t t = 0; t < spheres_.size(); ++t) {
+    const Triangle& tr = triangles_[t];
+    const Sphere<Exact> s0 = spheres_[t];
+    const Vec3<Exact> a = exact(points_[tr[0]]);
+    const Vec3<Exact> n = cross(exact(points_[tr[1]]) - a, exact(points_[tr[2]]) - a);
+    const Exact n2 = squared_norm(n);
+    // s_max: s_max^2 |n|^2 <= R^2 (a double just below sqrt(R^2 / |n|^2), made exact).
+    Exact s_max(std::sqrt(std::max(0.0, to_iv(Exact(s0.weight / n2)).inf())) * (1 - 1e-9));
+    if (s_max * s_max * n2 > s0.weight) s_max = 0;
+    // Vertices inside any sphere with 0 <= s <= s_max are within (1 + sqrt 2) R of c.
+    const double reach = (1 + std::sqrt(2.0)) * radius_[t] * (1 + 1e-9) + 1e-300;
+    const Vec3<double> cd{s0.point.x.get_d(), s0.point.y.get_d(), s0.point.z.get_d()};
+    Exact s_limit = 2 * s_max;  // the smallest s at which an outer-side vertex reaches the sphere
+    pg.query(around(cd, reach), [&](int q) {
+      if (incident(tr, q)) return;
+      const Vec3<Exact> d = exact(points_[q]) - s0.point;
+      const Exact side = dot(n, d);
+      if (sgn(side) <= 0) return;  // inner side (or in the plane): its power does not shrink
+      const Exact pi0 = Exact(squared_norm(d) - s0.weight);
+      const Exact s_q = sgn(pi0) > 0 ? Exact(pi0 / (2 * side)) : Exact(0);
+      if (s_q < s_limit) s_limit = s_q;
+    });
+    const Exact s = std::min(s_max, Exact(s_limit / 2));
+    if (sgn(s) > 0) {
+      spheres_[t] = Sphere<Exact>{s0.point + s * n, Exact(s0.weight + s * s * n2)};
+      ++rep.shifted;
+      if (s == s_max) ++rep.at_most;
+      shift_sum += std::sqrt(to_iv(Exact(s * s * n2 / s0.weight)).inf());
+    }
+  }
+  rep.mean_shift = shift_sum / static_cast<double>(rep.triangles);
+  build_grid();
+  return rep;
 }
 
 int EquatorSpheres::containing(const Vec3<double>& x, int self) const {
@@ -135,6 +182,34 @@ std::vector<std::pair<int, int>> unprotected_triangles(const std::vector<Vec3<do
   return out;
 }
 
+namespace {
+
+/// Where edge e = (a, b) is split: the midpoint, except when exactly one endpoint is an input
+/// vertex (index < input_vertices): then at the power of two nearest to half the edge's length
+/// from it, measured from that vertex (Ruppert's "concentric shells": the split points on
+/// edges around an input vertex lie on common spheres centred at it, so where the input has
+/// small angles, splits on neighbouring edges do not encroach upon each other and bisection
+/// does not cascade).  The point is rounded to double; the caller checks it makes proper
+/// triangles.
+Vec3<double> split_point(const std::vector<Vec3<double>>& pts, std::pair<int, int> e, size_t input_vertices) {
+  const bool a_in = static_cast<size_t>(e.first) < input_vertices;
+  const bool b_in = static_cast<size_t>(e.second) < input_vertices;
+  const Vec3<double>& a = pts[e.first];
+  const Vec3<double>& b = pts[e.second];
+  if (a_in == b_in) return {(a.x + b.x) / 2, (a.y + b.y) / 2, (a.z + b.z) / 2};
+  const Vec3<double>& o = a_in ? a : b;
+  const Vec3<double>& f = a_in ? b : a;
+  const double len = std::sqrt(squared_norm(f - o));
+  // d = 2^k nearest to len/2 in ratio, moved into [len/3, 2len/3].
+  double d = std::exp2(std::round(std::log2(len / 2)));
+  if (d > 2 * len / 3) d /= 2;
+  if (d < len / 3) d *= 2;
+  const double t = d / len;
+  return {o.x + t * (f.x - o.x), o.y + t * (f.y - o.y), o.z + t * (f.z - o.z)};
+}
+
+}  // namespace
+
 std::string ProtectionReport::summary() const {
   std::ostringstream os;
   os << "protection: " << initial_unprotected << " of " << initial_triangles
@@ -152,7 +227,8 @@ std::string ProtectionReport::summary() const {
   return os.str();
 }
 
-ProtectionReport protect(Surface& s, size_t max_splits, const MissingFaces& missing_faces) {
+ProtectionReport protect(Surface& s, size_t max_splits, const MissingFaces& missing_faces,
+                         const std::function<void(const std::string&)>& progress) {
   ProtectionReport r;
   r.initial_vertices = s.points.size();
   r.initial_triangles = s.triangles.size();
@@ -171,6 +247,9 @@ ProtectionReport protect(Surface& s, size_t max_splits, const MissingFaces& miss
       r.missing_faces = bad.size();
       r.unprotected = bad.size();
     }
+    if (progress)
+      progress("protection round " + std::to_string(r.rounds + 1) + ": " + std::to_string(bad.size()) +
+               " triangles offend, " + std::to_string(r.splits) + " splits so far");
     if (bad.empty()) break;
     r.example_triangle = bad[0].first;
     r.example_vertex = bad[0].second;
@@ -226,7 +305,7 @@ ProtectionReport protect(Surface& s, size_t max_splits, const MissingFaces& miss
       if (std::any_of(faces.begin(), faces.end(), [&](int f) { return touched[f] != 0; })) continue;
       const auto& a = s.points[c.edge.first];
       const auto& b = s.points[c.edge.second];
-      const Vec3<double> m{(a.x + b.x) / 2, (a.y + b.y) / 2, (a.z + b.z) / 2};
+      const Vec3<double> m = split_point(s.points, c.edge, r.initial_vertices);
       // The rounded midpoint must make two proper triangles on each side (it fails for an
       // edge a few ulps long): otherwise bisection has reached its end.
       const auto proper = [&](const Vec3<double>& p, const Vec3<double>& q, const Vec3<double>& o) {

@@ -30,6 +30,13 @@ Sphere<Exact> equator_sphere(const std::vector<Vec3<double>>& points, const Tria
 
 /// The equator spheres of a set of boundary triangles, with a grid for "which spheres are near
 /// this point".
+/// What EquatorSpheres::shift_outward did.
+struct SphereShiftReport {
+  size_t triangles = 0, shifted = 0;  ///< spheres moved (s > 0)
+  size_t at_most = 0;                 ///< spheres moved the whole way (s |n| = R)
+  double mean_shift = 0;              ///< mean of s |n| / R over the triangles
+};
+
 class EquatorSpheres {
  public:
   EquatorSpheres(const std::vector<Vec3<double>>& points, const std::vector<Triangle>& triangles);
@@ -42,6 +49,19 @@ class EquatorSpheres {
   /// spheres that can go below `bound` are visited; `bound` must be >= 0.
   Exact min_power(const Vec3<double>& x, int self, const Exact& bound) const;
 
+  /// Beyond the paper (issue 10): replaces each triangle's equator sphere by another sphere
+  /// through its three vertices, centre c + s n (n = (b - a) x (c - a), the outward normal
+  /// of the outward-oriented triangle; s >= 0 moves the centre out of the domain), radius^2
+  /// R^2 + s^2 |n|^2.  For a vertex x the power is pi_s(x) = pi_0(x) - 2 s n . (x - c): it
+  /// grows for the vertices on the inner side of the triangle's plane (the interior and,
+  /// where the boundary is convex, its neighbours) and shrinks for those on the outer side.
+  /// s is half the largest value keeping every outer-side vertex outside (so they keep at
+  /// least half their power), at most s |n| = R (radius sqrt 2 R).  Exact.  Every vertex is
+  /// still strictly outside every sphere, and a triangle whose vertices have weight 0 stays
+  /// protected by it; with weighted boundary vertices, as with the paper's limits, the end
+  /// of the run certifies every boundary triangle exactly (certify_conformity).
+  SphereShiftReport shift_outward();
+
   size_t size() const { return spheres_.size(); }
   const Sphere<Exact>& sphere(int t) const { return spheres_[t]; }
 
@@ -52,6 +72,7 @@ class EquatorSpheres {
   std::vector<double> radius_;  ///< upper bound of the radius, double
   double h_ = 1;
   std::unique_ptr<BoxGrid> grid_;
+  void build_grid();
 };
 
 /// Triangles of s whose equator sphere contains a vertex of `points` strictly inside, other than the triangle's own, as (triangle, vertex) pairs, one per offending
@@ -83,7 +104,8 @@ struct ProtectionReport {
 /// The boundary triangles that are not faces of the Delaunay triangulation of the surface's
 /// vertices (bounded/delaunay.hpp, delaunay_missing_faces); empty function: not checked.
 using MissingFaces = std::function<std::vector<int>(const Surface&)>;
-ProtectionReport protect(Surface& s, size_t max_splits, const MissingFaces& missing_faces = {});
+ProtectionReport protect(Surface& s, size_t max_splits, const MissingFaces& missing_faces = {},
+                         const std::function<void(const std::string&)>& progress = {});
 
 /// Certifies, exactly, that each boundary triangle is a face of the regular triangulation of
 /// the weighted vertices: a sphere orthogonal to its three weighted vertices with positive

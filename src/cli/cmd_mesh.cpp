@@ -30,7 +30,7 @@ struct MeshCliOptions {
   std::string criterion = "zeta", order = "worst-first", check = "cross";
   std::uint64_t seed = 1;
   size_t max_splits = 0, max_sinks = 2000000;
-  bool json = false, quiet = false, no_figure = false;
+  bool json = false, quiet = false, no_figure = false, boundary_aware = false;
 };
 
 nlohmann::json validation_json(const bounded::StageValidation& v) {
@@ -70,14 +70,31 @@ nlohmann::json mismatch_log(const std::vector<exudation::MismatchRecord>& log) {
   return a;
 }
 
+nlohmann::json stage_json(const bounded::BoundedMesh& m, const bounded::StageStatistics& s,
+                          const bounded::StageValidation& v, double secs) {
+  return {{"vertices", m.mesh.points.size()}, {"seconds", secs}, {"all", stats_json(s.all)},
+          {"interior", stats_json(s.interior)}, {"next_to_boundary", stats_json(s.boundary)},
+          {"validation", validation_json(v)}};
+}
+
+/// X+ (beyond the paper: shifted protecting spheres), the same keys as X.
+nlohmann::json x_plus_json(const bounded::ExudationStage& x) {
+  nlohmann::json j = stage_json(x.mesh, x.stats, x.valid, x.seconds);
+  j["weights_changed"] = x.exude.changed;
+  j["limits"] = {{"capped_by_boundary", x.limits.capped_by_boundary}, {"violations", x.limits.violations},
+                 {"weight_property_violations", x.limits.weight_property_violations}};
+  j["spheres"] = {{"triangles", x.shift.triangles}, {"shifted", x.shift.shifted}, {"shifted_fully", x.shift.at_most},
+                  {"mean_shift_over_radius", x.shift.mean_shift}};
+  j["decisions"] = x.exude.counters.total();
+  j["mismatches"] = x.exude.counters.mismatches();
+  j["exact_invariant_violations"] = x.exude.counters.exact_invariant_violations;
+  j["ok"] = x.ok();
+  return j;
+}
+
 nlohmann::json report_json(const PipelineResult& r, const MeshCliOptions& o) {
   using nlohmann::json;
-  const auto stage = [](const bounded::BoundedMesh& m, const bounded::StageStatistics& s,
-                        const bounded::StageValidation& v, double secs) {
-    return json{{"vertices", m.mesh.points.size()}, {"seconds", secs}, {"all", stats_json(s.all)},
-                {"interior", stats_json(s.interior)}, {"next_to_boundary", stats_json(s.boundary)},
-                {"validation", validation_json(v)}};
-  };
+  const auto stage = stage_json;
   json rounds = json::array();
   for (const auto& rr : r.refine.rounds)
     rounds.push_back({{"bad_at_start", rr.bad_at_start}, {"inserted", rr.inserted},
@@ -86,7 +103,7 @@ nlohmann::json report_json(const PipelineResult& r, const MeshCliOptions& o) {
   const auto& c = r.exude.counters;
   return {{"surface", o.surface},
           {"parameters", {{"ratio", o.ratio}, {"omega0", o.omega0}, {"criterion", o.criterion}, {"order", o.order},
-                          {"check", o.check}, {"seed", o.seed}}},
+                          {"check", o.check}, {"seed", o.seed}, {"boundary_aware", o.boundary_aware}}},
           {"B", {{"vertices", r.B.vertices}, {"triangles", r.B.triangles}, {"input_vertices", r.input.points.size()},
                  {"input_triangles", r.input.triangles.size()}, {"reoriented", r.input.reoriented},
                  {"splits", r.protection.splits}, {"initially_unprotected", r.protection.initial_unprotected},
@@ -112,6 +129,7 @@ nlohmann::json report_json(const PipelineResult& r, const MeshCliOptions& o) {
                                  {"inside", c.inside}, {"inside_mismatches", c.inside_mismatches},
                                  {"limit", c.limit}, {"limit_mismatches", c.limit_mismatches}}},
           {"mismatch_log", mismatch_log(r.exude.log)},
+          {"X_plus", r.X_plus ? x_plus_json(*r.X_plus) : json(nullptr)},
           {"ok", r.ok()},
           {"seconds_total", r.seconds_total}};
 }
@@ -151,12 +169,14 @@ std::string figure(const PipelineResult& r) {
     }
     return d.empty() ? std::string("nan nan nan\n\n") : d;
   };
-  size_t nI, nR, nX;
+  size_t nI, nR, nX, nXp = 0;
   const std::string sI = slivers(r.I, r.stats_I, &nI), sR = slivers(r.R, r.stats_R, &nR), sX = slivers(r.X, r.stats_X, &nX);
+  const std::string sXp = r.X_plus ? slivers(r.X_plus->mesh, r.X_plus->stats, &nXp) : std::string();
+  const int panels = r.X_plus ? 5 : 4;
   std::ostringstream gp;
-  gp << "set terminal pngcairo size 2000,560 font 'sans,13'\nset output 'plot.png'\n"
+  gp << "set terminal pngcairo size " << 500 * panels << ",560 font 'sans,13'\nset output 'plot.png'\n"
         "set view equal xyz\nunset border\nunset tics\nunset key\nset view 60,30\n"
-        "set multiplot layout 1,4\n"
+        "set multiplot layout 1," << panels << "\n"
      << "set title 'B: " << r.B.triangles << " boundary triangles'\n"
      << "splot 'edges.dat' with lines lc rgb '#404060a0' lw 0.5\n";
   const auto panel = [&](const char* name, size_t n, const char* file) {
@@ -167,8 +187,11 @@ std::string figure(const PipelineResult& r) {
   panel("I", nI, "I.dat");
   panel("R", nR, "R.dat");
   panel("X", nX, "X.dat");
+  if (r.X_plus) panel("X+ (beyond the paper)", nXp, "Xplus.dat");
   gp << "unset multiplot\n";
-  return io::gnuplot_png(gp.str(), {{"edges.dat", edges}, {"I.dat", sI}, {"R.dat", sR}, {"X.dat", sX}});
+  std::vector<std::pair<std::string, std::string>> data{{"edges.dat", edges}, {"I.dat", sI}, {"R.dat", sR}, {"X.dat", sX}};
+  if (r.X_plus) data.push_back({"Xplus.dat", sXp});
+  return io::gnuplot_png(gp.str(), data);
 }
 
 std::string render(const PipelineResult& r, const nlohmann::json& j) {
@@ -182,6 +205,15 @@ std::string render(const PipelineResult& r, const nlohmann::json& j) {
   os << "X: " << r.exude.changed << " weights changed, " << r.limits.capped_by_boundary
      << " vertices limited by a protecting sphere; decisions " << j["decisions"] << ", mismatches " << j["mismatches"]
      << "\n";
+  if (r.X_plus) {
+    const auto& x = *r.X_plus;
+    os << "X+ (beyond the paper: protecting spheres shifted outward, " << x.shift.shifted << " of " << x.shift.triangles
+       << " moved): validation " << (x.valid.ok() ? "ok" : "FAILED") << ", boundary limits: " << x.limits.violations
+       << " violations, Weight Property: " << x.limits.weight_property_violations << " violations; "
+       << x.exude.changed << " weights changed, " << x.limits.capped_by_boundary
+       << " vertices limited by a protecting sphere; decisions " << x.exude.counters.total() << ", mismatches "
+       << x.exude.counters.mismatches() << "\n";
+  }
   return os.str();
 }
 
@@ -203,6 +235,7 @@ int run_mesh(const MeshCliOptions& o) {
   po.max_splits = o.max_splits;
   po.max_insertions = o.max_sinks;
   po.keep_cells = true;
+  po.boundary_aware = o.boundary_aware;
   if (!o.quiet) po.progress = [](const std::string& s) { std::cerr << "mesh: " << s << "\n"; };
   PipelineResult r;
   try {
@@ -232,13 +265,18 @@ int run_mesh(const MeshCliOptions& o) {
   write_mesh("X", r.X, r.stats_X);
   write_file_atomically(o.out + "/boundary.off", bounded::format_off(r.boundary));
   write_file_atomically(o.out + "/X.weights", io::format_weights(r.X.mesh.weights));
+  if (r.X_plus) {
+    write_mesh("Xplus", r.X_plus->mesh, r.X_plus->stats);
+    write_file_atomically(o.out + "/Xplus.weights", io::format_weights(r.X_plus->mesh.mesh.weights));
+  }
   write_file_atomically(o.out + "/table.csv", bounded::table_csv(r));
   write_file_atomically(o.out + "/report.json", j.dump(2) + "\n");
   std::string figure_note;
   if (!o.no_figure) {
     try {
       write_file_atomically(o.out + "/slivers.png", figure(r));
-      figure_note = "\n![B, I, R, X: slivers inside the transparent boundary](slivers.png)\n";
+      figure_note = std::string("\n![B, I, R, X") + (r.X_plus ? ", X+" : "") +
+                    ": slivers inside the transparent boundary](slivers.png)\n";
     } catch (const io::PlotError& e) {
       figure_note = std::string("\n(figure not drawn: ") + e.what() + ")\n";
     }
@@ -270,6 +308,8 @@ CommandRegistrar reg{
       sub.add_flag("--no-figure", o->no_figure, "do not draw slivers.png");
       sub.add_flag("--json", o->json, "print the JSON report");
       sub.add_flag("--quiet", o->quiet, "no progress on stderr");
+      sub.add_flag("--boundary-aware", o->boundary_aware,
+                   "beyond the paper: also exude R with protecting spheres shifted outward (X+)");
       return [o] { return run_mesh(*o); };
     }};
 

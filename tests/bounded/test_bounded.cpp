@@ -299,3 +299,81 @@ TEST_CASE("bounded: bad surfaces are rejected with a one-line reason", "[bounded
   CHECK_THROWS_AS(bounded::read_surface("/nonexistent/surface.off"), bounded::SurfaceError);
   CHECK_THROWS_AS(bounded::read_surface("surface.xyz"), bounded::SurfaceError);
 }
+
+TEST_CASE("bounded: shifted protecting spheres pass through their triangle, hold no vertex, and only raise inner-side limits",
+          "[bounded]") {
+  const auto seed = testing::test_seed("bounded shifted spheres");
+  const auto r = run(testing::torus(40, 16, seed), seed);
+  REQUIRE(r.ok());
+  const auto& P = r.R.mesh.points;
+  bounded::EquatorSpheres eq(P, r.R.boundary), sh(P, r.R.boundary);
+  const auto rep = sh.shift_outward();
+  INFO("shifted " << rep.shifted << " of " << rep.triangles << ", mean shift " << rep.mean_shift);
+  CHECK(rep.triangles == r.R.boundary.size());
+  CHECK(rep.shifted > 0);
+  size_t raised = 0;
+  for (size_t t = 0; t < r.R.boundary.size(); ++t) {
+    const auto& tr = r.R.boundary[t];
+    const auto& s0 = eq.sphere(static_cast<int>(t));
+    const auto& s1 = sh.sphere(static_cast<int>(t));
+    for (int k = 0; k < 3; ++k) REQUIRE(sgn(power(P[tr[k]], s1)) == 0);  // through a, b, c
+    CHECK(s1.weight <= 2 * s0.weight);                                     // radius at most sqrt 2 R
+    const geometry::Vec3<Exact> a{Exact(P[tr[0]].x), Exact(P[tr[0]].y), Exact(P[tr[0]].z)};
+    const auto ex = [](const geometry::Vec3<double>& p) { return geometry::Vec3<Exact>{Exact(p.x), Exact(p.y), Exact(p.z)}; };
+    const auto n = cross(ex(P[tr[1]]) - a, ex(P[tr[2]]) - a);
+    const double reach = 3 * std::sqrt(s1.weight.get_d()) + 1e-12;
+    const geometry::Vec3<double> c{s1.point.x.get_d(), s1.point.y.get_d(), s1.point.z.get_d()};
+    for (size_t v = 0; v < P.size(); ++v) {
+      if (static_cast<int>(v) == tr[0] || static_cast<int>(v) == tr[1] || static_cast<int>(v) == tr[2]) continue;
+      if (squared_norm(P[v] - c) > reach * reach) continue;  // far outside both spheres
+      const Exact p0 = power(P[v], s0), p1 = power(P[v], s1);
+      REQUIRE(sgn(p1) > 0);  // still empty
+      const Exact side = dot(n, ex(P[v]) - s0.point);
+      if (sgn(side) < 0) {
+        REQUIRE(p1 >= p0);  // inner side: the limit only grows
+        raised += p1 > p0;
+      } else {
+        REQUIRE(p1 * 2 >= p0);  // outer side: keeps at least half
+      }
+    }
+  }
+  CHECK(raised > 0);
+}
+
+TEST_CASE("bounded: X+ (shifted spheres, beyond the paper) validates exactly and keeps its own limits", "[bounded]") {
+  const auto seed = testing::test_seed("bounded X+");
+  bounded::PipelineOptions o;
+  o.seed = seed;
+  o.boundary_aware = true;
+  const auto r = bounded::run_pipeline(bounded::check_surface(testing::torus(40, 16, seed)), o);
+  REQUIRE(r.X_plus);
+  const auto& x = *r.X_plus;
+  INFO("X+: " << x.valid.regular.first_problem);
+  CHECK(x.valid.ok());
+  CHECK(x.limits.violations == 0);
+  CHECK(x.limits.weight_property_violations == 0);
+  CHECK(r.ok());
+  CHECK(x.shift.shifted > 0);
+  // The paper's X is the same as without X+ (X+ runs after it, on a copy of R).
+  bounded::PipelineOptions p = o;
+  p.boundary_aware = false;
+  const auto q = bounded::run_pipeline(bounded::check_surface(testing::torus(40, 16, seed)), p);
+  CHECK(q.X.mesh.weights == r.X.mesh.weights);
+  // Brute force: every positive weight is below the power to every non-incident shifted sphere.
+  bounded::EquatorSpheres sh(r.R.mesh.points, r.R.boundary);
+  sh.shift_outward();
+  const auto& m = x.mesh.mesh;
+  size_t pumped = 0;
+  for (size_t v = 0; v < m.points.size(); ++v) {
+    const Exact w(m.weights[v]);
+    if (sgn(w) == 0) continue;
+    ++pumped;
+    for (size_t t = 0; t < r.R.boundary.size(); ++t) {
+      const auto& tr = r.R.boundary[t];
+      if (tr[0] == static_cast<int>(v) || tr[1] == static_cast<int>(v) || tr[2] == static_cast<int>(v)) continue;
+      REQUIRE(power(m.points[v], sh.sphere(static_cast<int>(t))) >= w);
+    }
+  }
+  CHECK(pumped > 0);
+  CHECK(x.mesh.mesh.weights != r.X.mesh.weights);  // the limits changed something
+}
