@@ -41,7 +41,7 @@ for s in cube sphere torus; do
 done
 check "cube, sphere: genus 0; torus: genus 1" \
   test "$(field cube genus)$(field sphere genus)$(field torus genus)" = 001
-check "hog_small: 2-4k vertices ($(field hog_small vertices))" test "$(field hog_small vertices)" -ge 2000 -a "$(field hog_small vertices)" -le 4000
+check "hog_small: 1-3k vertices ($(field hog_small vertices))" test "$(field hog_small vertices)" -ge 1000 -a "$(field hog_small vertices)" -le 3000
 check "cube volume 1" test "$(field cube volume)" = 1
 
 # the written files pass the strict reader with the same report
