@@ -730,9 +730,7 @@ std::vector<Spec> specs() {
       {"toothA", "jitter:toothB", "ToothA (Table 3)", false, {}, 0.45},
       {"head_small", "head.off", "Head (Table 4), small", true, rp(3000)},
       {"head", "head.off", "Head (Table 4)", false, rp(33970)},
-      // 3,000 (not 2,000): at 2,000 (and at 4,000) the legs and ears are so coarse that
-      // protection by bisection cascades (see DATASETS.md); at 3,000 it needs 76 splits.
-      {"hog_small", "pig.off", "Hog (Table 5), small", true, rp(3000)},
+      {"hog_small", "pig.off", "Hog (Table 5), small", true, rp(2000)},
       {"hog", "pig.off", "Hog (Table 5)", false, rp(13474)},
   };
 }

@@ -182,33 +182,6 @@ std::vector<std::pair<int, int>> unprotected_triangles(const std::vector<Vec3<do
   return out;
 }
 
-namespace {
-
-/// Where edge e = (a, b) is split: the midpoint, except when exactly one endpoint is an input
-/// vertex (index < input_vertices): then at the power of two nearest to half the edge's length
-/// from it, measured from that vertex (Ruppert's "concentric shells": the split points on
-/// edges around an input vertex lie on common spheres centred at it, so where the input has
-/// small angles, splits on neighbouring edges do not encroach upon each other and bisection
-/// does not cascade).  The point is rounded to double; the caller checks it makes proper
-/// triangles.
-Vec3<double> split_point(const std::vector<Vec3<double>>& pts, std::pair<int, int> e, size_t input_vertices) {
-  const bool a_in = static_cast<size_t>(e.first) < input_vertices;
-  const bool b_in = static_cast<size_t>(e.second) < input_vertices;
-  const Vec3<double>& a = pts[e.first];
-  const Vec3<double>& b = pts[e.second];
-  if (a_in == b_in) return {(a.x + b.x) / 2, (a.y + b.y) / 2, (a.z + b.z) / 2};
-  const Vec3<double>& o = a_in ? a : b;
-  const Vec3<double>& f = a_in ? b : a;
-  const double len = std::sqrt(squared_norm(f - o));
-  // d = 2^k nearest to len/2 in ratio, moved into [len/3, 2len/3].
-  double d = std::exp2(std::round(std::log2(len / 2)));
-  if (d > 2 * len / 3) d /= 2;
-  if (d < len / 3) d *= 2;
-  const double t = d / len;
-  return {o.x + t * (f.x - o.x), o.y + t * (f.y - o.y), o.z + t * (f.z - o.z)};
-}
-
-}  // namespace
 
 std::string ProtectionReport::summary() const {
   std::ostringstream os;
@@ -305,7 +278,10 @@ ProtectionReport protect(Surface& s, size_t max_splits, const MissingFaces& miss
       if (std::any_of(faces.begin(), faces.end(), [&](int f) { return touched[f] != 0; })) continue;
       const auto& a = s.points[c.edge.first];
       const auto& b = s.points[c.edge.second];
-      const Vec3<double> m = split_point(s.points, c.edge, r.initial_vertices);
+      // The midpoint.  (Ruppert's concentric shells -- a split at the power of two nearest half
+      // the length from an input vertex -- were tried: the Wheel's sharp edges then cascaded,
+      // thousands of splits, where midpoints protect it with 302.)
+      const Vec3<double> m{(a.x + b.x) / 2, (a.y + b.y) / 2, (a.z + b.z) / 2};
       // The rounded midpoint must make two proper triangles on each side (it fails for an
       // edge a few ulps long): otherwise bisection has reached its end.
       const auto proper = [&](const Vec3<double>& p, const Vec3<double>& q, const Vec3<double>& o) {

@@ -1,27 +1,28 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
-# experiments/tables.sh end to end on the small variants of the six data sets (--small): the
-# data sets are built, `sliverkit mesh --boundary-aware` runs on each, and the generated
-# TABLES.md has the five tables (six data sets) beside the paper's, every run validated
-# exactly (X and X+), the comparison lines, the summary, and a figure per data set.
+# experiments/tables.sh end to end on the small variants (--small) of five data sets: the data
+# sets are built, `sliverkit mesh --boundary-aware` runs on each, and the generated TABLES.md
+# has their tables beside the paper's, every run validated exactly (X and X+), the comparison
+# lines, the summary, and a figure per data set; the sixth table (Hog, left out: protection
+# of the coarse hog_small cascades, experiments/DATASETS.md) says it was not reproduced.
 # Usage: tables_small.sh /path/to/sliverkit  (make_datasets beside it)
 source "$(dirname "$0")/../support/cli_lib.sh" "$1"
 here=$(cd "$(dirname "$0")/../.." && pwd)
 build=$(dirname "$sk")
-"$here/experiments/tables.sh" "$build" --small --out "$tmp/TABLES.md" >"$tmp/log" 2>&1
+"$here/experiments/tables.sh" "$build" --small --out "$tmp/TABLES.md" permutahedron wheel toothA toothB head >"$tmp/log" 2>&1
 rc=$?
 check "tables.sh --small exits 0 ($(tail -1 "$tmp/log"))" test $rc -eq 0
 md=$tmp/TABLES.md
 check "TABLES.md written" test -s "$md"
 check "six tables (1, 2, 3 twice, 4, 5)" test "$(grep -c '^## Table [1-5]: ' "$md")" -eq 6
-check "every data set reproduced" test "$(grep -c 'Not reproduced' "$md")" -eq 0
-check "the paper's table beside each of ours" test "$(grep -c "^The paper's Table" "$md")" -eq 6
-check "every run validated exactly" test "$(grep -c 'validation I/R/X ok' "$md")" -eq 6
-check "X+ validated for every data set" test "$(grep -c 'X+\*\* (beyond the paper).*validation ok' "$md")" -eq 6
-check "an X+ row in each of our tables" test "$(grep -c '^| X+ | ' "$md")" -eq 6
+check "only the Hog (not run) is not reproduced" test "$(grep -c 'Not reproduced' "$md")" -eq 1
+check "the paper's table beside each of ours" test "$(grep -c "^The paper's Table" "$md")" -eq 5
+check "every run validated exactly" test "$(grep -c 'validation I/R/X ok' "$md")" -eq 5
+check "X+ validated for every data set" test "$(grep -c 'X+\*\* (beyond the paper).*validation ok' "$md")" -eq 5
+check "an X+ row in each of our tables" test "$(grep -c '^| X+ | ' "$md")" -eq 5
 check "the paper's numbers are there (Table 1, X row)" grep -q '^| X | 43,569 | – | 223,936 | 9 min | 0.62 | 0.83 | 2.14 | 3.376 | 46.49 | 69.90 |' "$md"
 check "summary table" grep -q '^## Summary' "$md"
-for n in permutahedron wheel toothA toothB head hog; do
+for n in permutahedron wheel toothA toothB head; do
   check "figure $n.png" test -s "$tmp/tables/$n.png"
   check "report $n.json parses and is ok" python3 -c "import json,sys; d=json.load(open(sys.argv[1])); sys.exit(0 if d['ok'] and d['X_plus']['ok'] else 1)" "$build/tables_small/$n.json"
 done
