@@ -141,7 +141,8 @@ for p in paper["tables"]:
         w(f"## Table {p['table']}: {p['title']}")
         w("")
         err = os.path.join(runs, name + ".err")
-        why = open(err).read().strip().splitlines()[-1] if os.path.exists(err) else "no report"
+        why = (open(err).read().strip().splitlines() or ["failed"])[-1] if os.path.exists(err) else \
+            "not run (tables.sh was given other data sets)"
         w(f"**Not reproduced:** `{why}`")
         w("")
         summary.append((p, None))

@@ -37,6 +37,7 @@ command -v python3 >/dev/null || { echo "tables.sh: python3 is needed" >&2; exit
 start=$(date +%s.%N)
 data=$build/datasets
 runs=$build/tables$suffix
+rm -rf "$runs"  # no report of an earlier run may stand in for a data set not run now
 mkdir -p "$runs" "$figs"
 t0=$(date +%s.%N)
 "$here/experiments/datasets.sh" "$build" "$data" --only "$(printf "%s$suffix," "$@" | sed 's/,$//')" >"$runs/datasets.log" 2>&1 ||
@@ -44,7 +45,6 @@ t0=$(date +%s.%N)
 t_data=$(python3 -c "import sys; print(f'{float(sys.argv[2]) - float(sys.argv[1]):.1f}')" "$t0" "$(date +%s.%N)")
 echo "tables.sh: $# data sets built in $t_data s" >&2
 for name in "$@"; do
-  rm -f "$runs/$name.json" "$runs/$name.err" "$runs/$name.wall"
   t0=$(date +%s.%N)
   if "$build/sliverkit" mesh "$data/$name$suffix.off" --boundary-aware --out "$runs/$name" --json \
        >"$runs/$name.json.tmp" 2>"$runs/$name.err"; then
