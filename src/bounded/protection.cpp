@@ -65,6 +65,13 @@ double spacing(const std::vector<Vec3<double>>& pts) {
   return std::max(ext / 512, ext / std::sqrt(static_cast<double>(pts.size()) / 8));
 }
 
+/// The points in a grid, each as the box of size 0 at it (index = its index).
+BoxGrid point_grid(const std::vector<Vec3<double>>& pts) {
+  BoxGrid grid(spacing(pts));
+  for (size_t v = 0; v < pts.size(); ++v) grid.insert(static_cast<int>(v), Box{pts[v], pts[v]});
+  return grid;
+}
+
 Box around(const Vec3<double>& c, double r) { return {{c.x - r, c.y - r, c.z - r}, {c.x + r, c.y + r, c.z + r}}; }
 
 }  // namespace
@@ -102,8 +109,7 @@ SphereShiftReport EquatorSpheres::shift_outward() {
   SphereShiftReport rep;
   rep.triangles = spheres_.size();
   if (spheres_.empty()) return rep;
-  BoxGrid pg(spacing(points_));
-  for (size_t v = 0; v < points_.size(); ++v) pg.insert(static_cast<int>(v), Box{points_[v], points_[v]});
+  const BoxGrid pg = point_grid(points_);
   double shift_sum = 0;
   for (size_t t = 0; t < spheres_.size(); ++t) {
     const Triangle& tr = triangles_[t];
@@ -167,8 +173,7 @@ Exact EquatorSpheres::min_power(const Vec3<double>& x, int self, const Exact& bo
 
 std::vector<std::pair<int, int>> unprotected_triangles(const std::vector<Vec3<double>>& points,
                                                        const std::vector<Triangle>& triangles) {
-  BoxGrid grid(spacing(points));
-  for (size_t v = 0; v < points.size(); ++v) grid.insert(static_cast<int>(v), Box{points[v], points[v]});
+  const BoxGrid grid = point_grid(points);
   std::vector<std::pair<int, int>> out;
   for (size_t t = 0; t < triangles.size(); ++t) {
     const FilteredSphere f = filtered(equator_sphere(points, triangles[t]));
@@ -334,8 +339,7 @@ ConformityReport certify_conformity(const std::vector<Vec3<double>>& points, con
   r.triangles = triangles.size();
   double wmax = 0;
   for (double w : weights) wmax = std::max(wmax, w);
-  BoxGrid grid(spacing(points));
-  for (size_t v = 0; v < points.size(); ++v) grid.insert(static_cast<int>(v), Box{points[v], points[v]});
+  const BoxGrid grid = point_grid(points);
   const auto wp = [&](int v) { return geometry::WeightedPoint<Exact>{exact(points[v]), Exact(weights[v])}; };
   for (size_t ti = 0; ti < triangles.size(); ++ti) {
     const auto& t = triangles[ti];

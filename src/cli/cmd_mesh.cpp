@@ -77,12 +77,16 @@ nlohmann::json stage_json(const bounded::BoundedMesh& m, const bounded::StageSta
           {"validation", validation_json(v)}};
 }
 
+nlohmann::json limits_json(const bounded::WeightLimitsReport& l) {
+  return {{"capped_by_boundary", l.capped_by_boundary}, {"violations", l.violations},
+          {"weight_property_violations", l.weight_property_violations}};
+}
+
 /// X+ (beyond the paper: shifted protecting spheres), the same keys as X.
 nlohmann::json x_plus_json(const bounded::ExudationStage& x) {
   nlohmann::json j = stage_json(x.mesh, x.stats, x.valid, x.seconds);
   j["weights_changed"] = x.exude.changed;
-  j["limits"] = {{"capped_by_boundary", x.limits.capped_by_boundary}, {"violations", x.limits.violations},
-                 {"weight_property_violations", x.limits.weight_property_violations}};
+  j["limits"] = limits_json(x.limits);
   j["spheres"] = {{"triangles", x.shift.triangles}, {"shifted", x.shift.shifted}, {"shifted_fully", x.shift.at_most},
                   {"mean_shift_over_radius", x.shift.mean_shift}};
   j["decisions"] = x.exude.counters.total();
@@ -118,8 +122,7 @@ nlohmann::json report_json(const PipelineResult& r, const MeshCliOptions& o) {
           {"R_capped", r.refine.capped},
           {"X", stage(r.X, r.stats_X, r.valid_X, r.seconds_X)},
           {"X_weights_changed", r.exude.changed},
-          {"X_limits", {{"capped_by_boundary", r.limits.capped_by_boundary}, {"violations", r.limits.violations},
-                        {"weight_property_violations", r.limits.weight_property_violations}}},
+          {"X_limits", limits_json(r.limits)},
           {"decisions", c.total()},
           {"mismatches", c.mismatches()},
           {"exact_invariant_violations", c.exact_invariant_violations},
