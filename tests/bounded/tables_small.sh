@@ -26,4 +26,15 @@ for n in permutahedron wheel toothA toothB head; do
   check "figure $n.png" test -s "$tmp/tables/$n.png"
   check "report $n.json parses and is ok" python3 -c "import json,sys; d=json.load(open(sys.argv[1])); sys.exit(0 if d['ok'] and d['X_plus']['ok'] else 1)" "$build/tables_small/$n.json"
 done
+# The generated numbers are the reports' (an independent recount from the JSON, not from tables.py).
+expect=$(python3 - "$build/tables_small/wheel.json" <<'PY'
+import json, sys
+o = json.load(open(sys.argv[1]))
+s = [o[k]["all"]["slivers_zeta_below_5"] for k in ("I", "R", "X")]
+tR, tX = o["R"]["all"]["tetrahedra"], o["X"]["all"]["tetrahedra"]
+print(f"ours {s[0]:,} → {s[1]:,} → {s[2]:,}|ours {100.0 * (tX - tR) / tR:+.1f}%, paper -2.4%")
+PY
+)
+check "Wheel's sliver counts are the report's ($(echo "$expect" | cut -d'|' -f1))" grep -qF "$(echo "$expect" | cut -d'|' -f1) (R removes" "$md"
+check "Wheel's #tet change is the report's and the paper's" grep -qF "#tet change by X: $(echo "$expect" | cut -d'|' -f2)." "$md"
 exit $fail
