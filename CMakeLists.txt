@@ -39,31 +39,64 @@ add_custom_target(sliverkit_revision
           -P ${CMAKE_SOURCE_DIR}/cmake/git_revision.cmake
   BYPRODUCTS ${SLIVERKIT_GENERATED_DIR}/sliverkit_revision.h)
 
-# ---- the library: one static library, sources by directory (src/<area>/*.cpp) ----
-file(GLOB SLIVERKIT_LIB_SOURCES CONFIGURE_DEPENDS
-     ${CMAKE_SOURCE_DIR}/src/geometry/*.cpp
-     ${CMAKE_SOURCE_DIR}/src/constants/*.cpp
-     ${CMAKE_SOURCE_DIR}/src/quality/*.cpp
-     ${CMAKE_SOURCE_DIR}/src/claims/*.cpp
-     ${CMAKE_SOURCE_DIR}/src/pointsets/*.cpp
-     ${CMAKE_SOURCE_DIR}/src/exudation/*.cpp
-     ${CMAKE_SOURCE_DIR}/src/triangulation/*.cpp
-     ${CMAKE_SOURCE_DIR}/src/bounded/*.cpp
-     ${CMAKE_SOURCE_DIR}/src/io/*.cpp)
-add_library(sliverkit_core STATIC ${SLIVERKIT_LIB_SOURCES})
-target_include_directories(sliverkit_core PUBLIC ${CMAKE_SOURCE_DIR}/src
-                           ${GMP_INCLUDE_DIR} ${MPFR_INCLUDE_DIR})
+# ---- the library: one static library per floor (src/<floor>/*.cpp), lowest floor first ----
+# A floor may include its own headers and those of the floors below it, never those above:
+# the build enforces it.  Each floor's target gets one include root,
+# ${CMAKE_BINARY_DIR}/floors/<floor>/, holding a symbolic link to src/<f> for itself and every
+# lower floor f only (the sources include "f/name.hpp"), so an upward #include names a file
+# that does not exist on that target's include path and fails to compile.  The test
+# "layers: upward_include" (tests/layers/) keeps this checked.  src/README.md draws the floors.
+set(SLIVERKIT_FLOORS geometry constants pointsets triangulation quality io exudation bounded claims studies cli)
+set(SLIVERKIT_FLOOR_ROOT ${CMAKE_BINARY_DIR}/floors)
+set(below "")
+foreach(floor ${SLIVERKIT_FLOORS})
+  list(APPEND below ${floor})
+  file(MAKE_DIRECTORY ${SLIVERKIT_FLOOR_ROOT}/${floor})
+  foreach(f ${below})
+    if(NOT EXISTS ${SLIVERKIT_FLOOR_ROOT}/${floor}/${f})
+      file(CREATE_LINK ${CMAKE_SOURCE_DIR}/src/${f} ${SLIVERKIT_FLOOR_ROOT}/${floor}/${f} SYMBOLIC)
+    endif()
+  endforeach()
+endforeach()
+
+set(previous "")
+foreach(floor ${SLIVERKIT_FLOORS})
+  if(floor STREQUAL "cli")
+    break()
+  endif()
+  file(GLOB floor_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/${floor}/*.cpp)
+  if(floor_sources)
+    add_library(sliverkit_${floor} STATIC ${floor_sources})
+    set(scope PUBLIC)
+  else()  # a floor of headers only
+    add_library(sliverkit_${floor} INTERFACE)
+    set(scope INTERFACE)
+  endif()
+  target_include_directories(sliverkit_${floor} ${scope} ${SLIVERKIT_FLOOR_ROOT}/${floor})
+  if(previous)
+    target_link_libraries(sliverkit_${floor} ${scope} sliverkit_${previous})
+  else()
+    # The lowest floor carries the third-party libraries every floor may use.
+    target_include_directories(sliverkit_${floor} SYSTEM PUBLIC ${GMP_INCLUDE_DIR} ${MPFR_INCLUDE_DIR})
+    target_link_libraries(sliverkit_${floor} PUBLIC ${MPFR_LIBRARY} ${GMPXX_LIBRARY} ${GMP_LIBRARY}
+                          nlohmann_json::nlohmann_json Boost::boost CGAL::CGAL)
+  endif()
+  set(previous ${floor})
+endforeach()
+# The whole library (every floor below the CLI), for the command, the tests and the benchmarks.
+add_library(sliverkit_core INTERFACE)
+target_link_libraries(sliverkit_core INTERFACE sliverkit_studies)
 # CGAL's heavy headers stay in few translation units (src/triangulation/periodic_triangulation.cpp,
 # src/bounded/surface.cpp (readers, Polygon_mesh_processing), src/bounded/delaunay.cpp,
 # the test oracles, experiments/bench_cgal_exude.cpp); linking CGAL costs nothing elsewhere.
-target_link_libraries(sliverkit_core PUBLIC ${MPFR_LIBRARY} ${GMPXX_LIBRARY} ${GMP_LIBRARY}
-                      nlohmann_json::nlohmann_json Boost::boost CGAL::CGAL)
-target_include_directories(sliverkit_core PUBLIC ${SLIVERKIT_GENERATED_DIR})
-add_dependencies(sliverkit_core sliverkit_revision)
+# The revision header: for the studies and the command that print it.
+target_include_directories(sliverkit_core INTERFACE ${SLIVERKIT_GENERATED_DIR})
+add_dependencies(sliverkit_geometry sliverkit_revision)
 
-# ---- the command: every src/cli/cmd_*.cpp registers one subcommand ----
+# ---- the command (the top floor): every src/cli/cmd_*.cpp registers one subcommand ----
 file(GLOB SLIVERKIT_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(sliverkit ${SLIVERKIT_CLI_SOURCES})
+target_include_directories(sliverkit PRIVATE ${SLIVERKIT_FLOOR_ROOT}/cli)
 target_link_libraries(sliverkit PRIVATE sliverkit_core CLI11::CLI11)
 # MPI (optional): `sliverkit sigma0` shards its runs across ranks; <mpi.h> only in src/cli/sigma0_mpi.cpp.
 find_package(MPI COMPONENTS CXX)

@@ -30,7 +30,7 @@
 // `seconds_cpu` is the exudation's CPU time (getrusage), to read the wall clock on a shared
 // machine; `seconds_triangulation` the insertion of the points.
 #include "io/point_file.hpp"
-#include "quality/tetra_quality.hpp"
+#include "geometry/tetra_quality.hpp"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Labeled_mesh_domain_3.h>
@@ -91,7 +91,7 @@ struct Figures {
 
 Figures measure(const C3t3& c3t3) {
   using sliverkit::geometry::Vec3;
-  using sliverkit::quality::DihedralConvention;
+  using sliverkit::geometry::DihedralConvention;
   const Tr& tr = c3t3.triangulation();
   Figures f;
   for (auto c = c3t3.cells_in_complex_begin(); c != c3t3.cells_in_complex_end(); ++c) {
@@ -101,7 +101,7 @@ Figures measure(const C3t3& c3t3) {
                                          {t[1].x(), t[1].y(), t[1].z()},
                                          {t[2].x(), t[2].y(), t[2].z()},
                                          {t[3].x(), t[3].y(), t[3].z()}}};
-    const auto q = sliverkit::quality::tetra_quality<double>(v);
+    const auto q = sliverkit::geometry::tetra_quality<double>(v);
     const double deg = q ? q->min_dihedral_degrees(DihedralConvention::folded) : 0.0;
     if (!q) ++f.flat;
     f.min_sine_deg = std::min(f.min_sine_deg, deg);

@@ -36,7 +36,7 @@
 // interior ones, as in the paper's tables.  Angles by sliverkit's tetra_quality<double>.
 // Bad input (missing file, not a closed 2-manifold triangle surface, self-intersecting): one
 // line on stderr naming the defect, exit 2.
-#include "quality/tetra_quality.hpp"
+#include "geometry/tetra_quality.hpp"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/polygon_soup_io.h>
@@ -80,7 +80,7 @@ using Domain = CGAL::Polyhedral_mesh_domain_3<Surface, K>;
 using Tr = CGAL::Mesh_triangulation_3<Domain, CGAL::Default, CGAL::Sequential_tag>::type;
 using C3t3 = CGAL::Mesh_complex_3_in_triangulation_3<Tr>;
 using Criteria = CGAL::Mesh_criteria_3<Tr>;
-using sliverkit::quality::DihedralConvention;
+using sliverkit::geometry::DihedralConvention;
 using json = nlohmann::ordered_json;  // keys in the order written
 
 static_assert(std::is_same<Tr::Concurrency_tag, CGAL::Sequential_tag>::value,
@@ -172,7 +172,7 @@ json quality(const C3t3& c3t3) {
       v[i] = {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
       if (c3t3.in_dimension(c->vertex(i)) < 3) boundary = true;
     }
-    const auto q = sliverkit::quality::tetra_quality<double>(v);
+    const auto q = sliverkit::geometry::tetra_quality<double>(v);
     const double t = q ? q->min_dihedral_degrees(DihedralConvention::true_angle) : 0.0;
     const double f = q ? q->min_dihedral_degrees(DihedralConvention::folded) : 0.0;
     if (!q) ++flat;

@@ -7,7 +7,7 @@
 #include "geometry/existence_interval.hpp"
 #include "geometry/random_configuration.hpp"
 #include "geometry/tetrahedron_evaluation.hpp"
-#include "quality/tetra_quality.hpp"
+#include "geometry/tetra_quality.hpp"
 
 #include <chrono>
 #include <cstdio>
@@ -30,7 +30,7 @@ void one_tetrahedron(const std::array<WeightedPoint<FT>, 4>& t,
   auto z = orthosphere(t[0], t[1], t[2], t[3]);
   auto f = apex_frame(t[0].point, t[1], t[2], t[3]);
   auto w = existence_interval(t[0].point, t[1], t[2], t[3], others, omega0);
-  auto q = sliverkit::quality::tetra_quality<FT>({t[0].point, t[1].point, t[2].point, t[3].point});
+  auto q = sliverkit::geometry::tetra_quality<FT>({t[0].point, t[1].point, t[2].point, t[3].point});
   if (z && f && w && q) {
     sink.acc += to_double(z->weight) + to_double(f->HD(t[0].weight)) + to_double(w->width()) +
                 to_double(q->sigma.square);

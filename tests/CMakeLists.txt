@@ -10,7 +10,7 @@ target_link_libraries(sliverkit_test_main PUBLIC Catch2::Catch2)
 # parallel and CGAL-heavy checks stay in their own translation units.
 file(GLOB AREAS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(area ${AREAS})
-  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${area})
+  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${area} AND NOT area STREQUAL "layers")
     file(GLOB area_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
     if(area_sources)
       add_executable(test_${area} ${area_sources} $<TARGET_OBJECTS:sliverkit_test_main>)
@@ -31,3 +31,10 @@ endforeach()
 # which exits 77 (skipped) without it.
 set_tests_properties("sigma0: test_sigma0_mpi" PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300
                      ENVIRONMENT "SLIVERKIT_MPIEXEC=$<$<BOOL:${MPI_CXX_FOUND}>:${MPIEXEC_EXECUTABLE}>")
+
+# The floors of src/ are enforced by the build (top-level CMakeLists.txt); this keeps the
+# mechanism checked: upward includes fail to compile, lower ones do not.
+string(REPLACE ";" " " floors_text "${SLIVERKIT_FLOORS}")
+add_test(NAME "layers: upward_include"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layers/upward_include.sh ${CMAKE_CXX_COMPILER}
+                 ${SLIVERKIT_FLOOR_ROOT} ${CMAKE_SOURCE_DIR}/src "${floors_text}")

@@ -5,7 +5,6 @@
 #include "bounded/protection.hpp"
 #include "geometry/number.hpp"
 #include "geometry/orthosphere.hpp"
-#include "io/parse_number.hpp"
 
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -152,7 +151,7 @@ struct DomainDelaunay::Impl {
     std::array<Vec3<Exact>, 4> e;
     for (int i = 0; i < 4; ++i) e[i] = {Exact(v[i].x), Exact(v[i].y), Exact(v[i].z)};
     const auto s = geometry::circumsphere(e[0], e[1], e[2], e[3]);
-    return {io::nearest_double(s->point.x), io::nearest_double(s->point.y), io::nearest_double(s->point.z)};
+    return {geometry::nearest_double(s->point.x), geometry::nearest_double(s->point.y), geometry::nearest_double(s->point.z)};
   }
 };
 

@@ -180,7 +180,7 @@ nlohmann::json pump_report(const PumpOptions& o) {
   const Exact t_max = Exact(o.omega0) * Exact(o.omega0) * nn2[p];
   const exudation::Mesh mesh(del);
   const auto e = exudation::pump_vertex<Exact>(mesh, p, t_max, criterion, true);
-  const auto d = exudation::pump_vertex<double>(mesh, p, io::nearest_double(t_max), criterion);
+  const auto d = exudation::pump_vertex<double>(mesh, p, geometry::nearest_double(t_max), criterion);
 
   // The chosen weight, as `exude` applies it: 0 on the first interval, else a double strictly
   // inside the highest one (verified exactly by weight_inside).

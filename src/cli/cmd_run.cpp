@@ -27,7 +27,7 @@
 #include "cli/tet_report.hpp"
 #include "io/point_file.hpp"
 #include "pointsets/generators.hpp"
-#include "quality/scatter_plot.hpp"
+#include "io/scatter_plot.hpp"
 #include "quality/statistics.hpp"
 #include "triangulation/periodic_triangulation.hpp"
 #include "triangulation/refine.hpp"
@@ -422,13 +422,13 @@ int run_study(const RunOptions& o) {
     figures.push_back({"dihedral-distribution.png", "Distribution of the minimum dihedral angle (true), before and after"});
     try {
       pngs.push_back({dir + "/fig3-before.png",
-                      quality::ratio_angle_plot_png(before.cells, quality::DihedralConvention::true_angle,
+                      io::ratio_angle_plot_png(before.cells, geometry::DihedralConvention::true_angle,
                                                     "ratio-angle plot, periodic Delaunay triangulation (" + what + ")")});
       pngs.push_back({dir + "/fig3-after.png",
-                      quality::ratio_angle_plot_png(after[kScatterRun].cells, quality::DihedralConvention::true_angle,
+                      io::ratio_angle_plot_png(after[kScatterRun].cells, geometry::DihedralConvention::true_angle,
                                                     "ratio-angle plot after exudation, " + kStudies[kScatterRun].label() +
                                                         " (" + what + ")")});
-    } catch (const quality::PlotError& e) {
+    } catch (const io::PlotError& e) {
       throw InputError(e.what());
     }
     figures.push_back({"fig3-before.png", "Ratio-angle plot (experimental paper, Fig. 3) of the Delaunay triangulation"});

@@ -11,7 +11,7 @@
 #include "io/mesh_writer.hpp"
 #include "io/parse_number.hpp"
 #include "io/point_file.hpp"
-#include "quality/scatter_plot.hpp"
+#include "io/scatter_plot.hpp"
 #include "quality/statistics.hpp"
 #include "triangulation/periodic_triangulation.hpp"
 #include "triangulation/validate.hpp"
@@ -82,11 +82,11 @@ int run_stats(const StatsOptions& o) {
   if (so.sliver_sigma <= 0) throw InputError("--sliver-sigma must be positive, got " + o.sliver_sigma);
   if (!quality::valid_fuzzy_epsilon(o.fuzzy))
     throw InputError("--fuzzy must lie in (0, 1/3) (the taxonomy's eps), got " + fuzzy_text(o.fuzzy));
-  quality::DihedralConvention conv;
+  geometry::DihedralConvention conv;
   if (o.convention == "true")
-    conv = quality::DihedralConvention::true_angle;
+    conv = geometry::DihedralConvention::true_angle;
   else if (o.convention == "folded")
-    conv = quality::DihedralConvention::folded;
+    conv = geometry::DihedralConvention::folded;
   else
     throw InputError("--convention must be 'true' or 'folded', got '" + o.convention + "'");
   // Check output names before the work, so a typo costs nothing.
@@ -154,10 +154,10 @@ int run_stats(const StatsOptions& o) {
   std::string png, mesh_text;
   if (!o.plot.empty()) {
     try {
-      png = quality::ratio_angle_plot_png(st.cells, conv,
+      png = io::ratio_angle_plot_png(st.cells, conv,
                                           o.file + ": " + std::to_string(st.tetrahedra) + " tetrahedra, " +
                                               std::to_string(st.vertices) + " vertices");
-    } catch (const quality::PlotError& e) {
+    } catch (const io::PlotError& e) {
       throw InputError(std::string("--plot: ") + e.what());
     }
   }

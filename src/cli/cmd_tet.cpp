@@ -20,7 +20,7 @@ struct TetOptions {
 /// Rounds every coordinate and weight to the nearest double (the kit's contract: doubles
 /// are the inputs, their exact values the truth).
 WeightedPoint<Exact> rounded(const WeightedPoint<Exact>& w) {
-  const auto r = [](const Exact& x) { return Exact(io::nearest_double(x)); };
+  const auto r = [](const Exact& x) { return Exact(geometry::nearest_double(x)); };
   return {{r(w.point.x), r(w.point.y), r(w.point.z)}, r(w.weight)};
 }
 

@@ -5,7 +5,7 @@
 #include "geometry/apex.hpp"
 #include "geometry/existence_interval.hpp"
 #include "io/parse_number.hpp"
-#include "quality/tetra_quality.hpp"
+#include "geometry/tetra_quality.hpp"
 
 #include <cmath>
 #include <iomanip>
@@ -14,8 +14,8 @@
 namespace sliverkit::cli {
 
 using namespace geometry;
-using quality::DihedralConvention;
-using quality::kEdges;
+using geometry::DihedralConvention;
+using geometry::kEdges;
 
 WeightedPoint<Exact> parse_weighted_point(const std::string& text, const std::string& what) {
   std::vector<std::string> parts;
@@ -47,7 +47,7 @@ namespace {
 
 std::string point_name(int i) { return std::string(1, "pqrs"[i]); }
 
-double dec(const Exact& x) { return io::nearest_double(x); }
+double dec(const Exact& x) { return geometry::nearest_double(x); }
 
 nlohmann::json exact_json(const Exact& x) { return {{"exact", to_string(x)}, {"decimal", dec(x)}}; }
 
@@ -79,7 +79,7 @@ void validate(const TetInput& in, bool allow_any_weight) {
       if (all[i].point == all[j].point)
         throw InputError("points " + std::to_string(i + 1) + " and " + std::to_string(j + 1) +
                          " coincide");
-  auto q = quality::tetra_quality<Exact>({in.tet[0].point, in.tet[1].point, in.tet[2].point, in.tet[3].point});
+  auto q = geometry::tetra_quality<Exact>({in.tet[0].point, in.tet[1].point, in.tet[2].point, in.tet[3].point});
   if (!q) throw InputError(std::string("degenerate tetrahedron: ") + q.reason());
   if (allow_any_weight) return;
   for (size_t i = 0; i < all.size(); ++i) {
@@ -108,7 +108,7 @@ nlohmann::json tet_report(const TetInput& in) {
     r["others"].push_back({{"point", vec_json(u.point)}, {"weight", exact_json(u.weight)}});
 
   const std::array<Vec3<Exact>, 4> v{in.tet[0].point, in.tet[1].point, in.tet[2].point, in.tet[3].point};
-  const auto q = quality::tetra_quality(v).value();
+  const auto q = geometry::tetra_quality(v).value();
   json& t = r["tetrahedron"];
   t["volume"] = exact_json(Exact(q.volume6 / 6));
   t["orientation"] = sign_of(q.volume6) == Sign::positive ? "positive" : "negative";

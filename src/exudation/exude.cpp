@@ -3,8 +3,8 @@
 
 #include "exudation/certified.hpp"
 
-#include "io/parse_number.hpp"
-#include "quality/tetra_quality.hpp"
+#include "geometry/number.hpp"
+#include "geometry/tetra_quality.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -58,12 +58,12 @@ std::vector<int> schedule(const Mesh& mesh, Order order, std::uint64_t seed, Cri
     for (size_t c = 0; c < mesh.cell_slots(); ++c) {
       if (!mesh.alive(static_cast<int>(c))) continue;
       const auto t = m.tetrahedron(m.cells[c]);
-      auto q = quality::tetra_quality(t);
+      auto q = geometry::tetra_quality(t);
       double score = -1;
       if (q) {
         score = criterion == Criterion::sigma ? q->sigma.to_double()
-                : criterion == Criterion::zeta ? q->min_dihedral_degrees(quality::DihedralConvention::true_angle)
-                                               : q->min_dihedral_degrees(quality::DihedralConvention::folded);
+                : criterion == Criterion::zeta ? q->min_dihedral_degrees(geometry::DihedralConvention::true_angle)
+                                               : q->min_dihedral_degrees(geometry::DihedralConvention::folded);
       }
       for (int v : m.cells[c].vertex) worst[v] = std::min(worst[v], score);
     }
@@ -106,7 +106,7 @@ ExudeResult exude(Mesh& mesh, const std::vector<Exact>& nn2, const ExudeOptions&
     Exact t_max_exact = w0 * nn2[p];
     if (o.weight_cap && (*o.weight_cap)[p] < t_max_exact)
       t_max_exact = sgn((*o.weight_cap)[p]) > 0 ? (*o.weight_cap)[p] : Exact(0);
-    const double t_max_double = io::nearest_double(t_max_exact);
+    const double t_max_double = geometry::nearest_double(t_max_exact);
     int steps = 0;
     const double current = mesh.weight(p);
     double weight = current;

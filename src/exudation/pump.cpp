@@ -4,8 +4,8 @@
 #include "exudation/certified.hpp"
 
 #include "geometry/vec3.hpp"
-#include "io/parse_number.hpp"
-#include "quality/tetra_quality.hpp"
+#include "geometry/number.hpp"
+#include "geometry/tetra_quality.hpp"
 #include "triangulation/local_regular.hpp"
 
 #include <algorithm>
@@ -46,20 +46,20 @@ FT score_of(const std::array<Vec3<FT>, 4>& v, Criterion criterion, bool* flat) {
   }
   if (criterion == Criterion::sigma) {
     FT l2 = squared_distance(v[0], v[1]);
-    for (const auto& e : quality::kEdges) {
+    for (const auto& e : geometry::kEdges) {
       const FT x = squared_distance(v[e[0]], v[e[1]]);
       if (x < l2) l2 = x;
     }
     return FT(d * d / FT(FT(36) * l2 * l2 * l2));
   }
-  const auto q = quality::tetra_quality(v);
+  const auto q = geometry::tetra_quality(v);
   if (!q) {
     *flat = true;
     return FT(-2);
   }
   if (criterion == Criterion::zeta)
-    return FT(-q->min_dihedral(quality::DihedralConvention::true_angle).cos2_signed());
-  return q->min_dihedral(quality::DihedralConvention::folded).sin2;
+    return FT(-q->min_dihedral(geometry::DihedralConvention::true_angle).cos2_signed());
+  return q->min_dihedral(geometry::DihedralConvention::folded).sin2;
 }
 
 /// Enclosure of the score (a true interval minimum over edges; flat-or-uncertain cells get
@@ -70,7 +70,7 @@ FastInterval score_interval(const std::array<Vec3<FastInterval>, 4>& v, Criterio
   if (!(d.inf() > 0)) return whole;
   double lo = HUGE_VAL, hi = HUGE_VAL;
   if (criterion == Criterion::sigma) {
-    for (const auto& e : quality::kEdges) {
+    for (const auto& e : geometry::kEdges) {
       const FastInterval x = squared_distance(v[e[0]], v[e[1]]);
       lo = std::min(lo, x.inf());
       hi = std::min(hi, x.sup());
@@ -79,7 +79,7 @@ FastInterval score_interval(const std::array<Vec3<FastInterval>, 4>& v, Criterio
     const FastInterval l2(lo, hi);
     return d * d / (FastInterval(36) * l2 * l2 * l2);
   }
-  for (const auto& k : quality::kEdges) {
+  for (const auto& k : geometry::kEdges) {
     const Vec3<FastInterval> ab = v[k[1]] - v[k[0]];
     const Vec3<FastInterval> n1 = cross(ab, v[k[2]] - v[k[0]]), n2 = cross(ab, v[k[3]] - v[k[0]]);
     const FastInterval q = squared_norm(n1) * squared_norm(n2);
@@ -438,9 +438,9 @@ template PumpTrajectory<Exact> pump_vertex(const Mesh&, int, const Exact&, Crite
 
 std::optional<double> weight_inside(const Exact& lo, const Exact& hi) {
   if (!(lo < hi)) return std::nullopt;
-  const double mid = io::nearest_double(Exact((lo + hi) / 2));
+  const double mid = geometry::nearest_double(Exact((lo + hi) / 2));
   if (Exact(mid) > lo && Exact(mid) < hi) return mid;
-  double x = io::nearest_double(lo);
+  double x = geometry::nearest_double(lo);
   while (!(Exact(x) > lo)) x = std::nextafter(x, HUGE_VAL);
   if (Exact(x) < hi) return x;
   return std::nullopt;

@@ -4,7 +4,7 @@
 #include "geometry/apex.hpp"
 #include "geometry/existence_interval.hpp"
 #include "geometry/tetrahedron_evaluation.hpp"
-#include "quality/tetra_quality.hpp"
+#include "geometry/tetra_quality.hpp"
 
 namespace sliverkit::geometry {
 
@@ -29,16 +29,10 @@ template Outcome<ExistenceInterval<double>> existence_interval(
     const Vec3<double>&, const WeightedPoint<double>&, const WeightedPoint<double>&,
     const WeightedPoint<double>&, const std::vector<WeightedPoint<double>>&, const double&);
 
-}  // namespace sliverkit::geometry
-
-namespace sliverkit::quality {
 template Outcome<TetraQuality<geometry::Exact>> tetra_quality(const std::array<Vec3<geometry::Exact>, 4>&);
 template Outcome<TetraQuality<double>> tetra_quality(const std::array<Vec3<double>, 4>&);
 template Outcome<TetraQuality<geometry::Interval>> tetra_quality(
     const std::array<Vec3<geometry::Interval>, 4>&);
-}  // namespace sliverkit::quality
-
-namespace sliverkit::geometry {
 template Outcome<TetrahedronEvaluation<Exact>> evaluate_tetrahedron(
     const std::array<WeightedPoint<Exact>, 4>&, const std::vector<WeightedPoint<Exact>>&, const Exact&);
 template Outcome<TetrahedronEvaluation<double>> evaluate_tetrahedron(

@@ -39,6 +39,9 @@ inline double to_double(double x) { return x; }
 inline double to_double(const Exact& x) { return x.get_d(); }
 inline double to_double(const Interval& x) { return CGAL::to_double(x); }
 
+/// The double nearest to x (round to nearest, ties to even; MPFR: mpq_get_d truncates).
+double nearest_double(const Exact& x);
+
 /// Exact value of a double (every finite double is a dyadic rational).
 inline Exact exact(double x) { return Exact(x); }
 

@@ -13,7 +13,7 @@
 // The last line is why W_qrs is an intersection of half-lines with rational end points.
 #pragma once
 #include "geometry/existence_interval.hpp"
-#include "quality/tetra_quality.hpp"
+#include "geometry/tetra_quality.hpp"
 
 #include <cmath>
 #include <type_traits>
@@ -27,7 +27,7 @@ struct TetrahedronEvaluation {
   FT HD0;                             ///< H(0) D (Claim 13)
   FT D2;                              ///< D^2
   ExistenceInterval<FT> existence;    ///< W_qrs against the neighbours
-  quality::SignedSquare<FT> sigma;    ///< sigma = V / L^3
+  geometry::SignedSquare<FT> sigma;    ///< sigma = V / L^3
 };
 
 /// Fused evaluation for number type FT (double, or an exact type; not Interval: it compares

@@ -3,7 +3,6 @@
 
 #include <cctype>
 #include <cmath>
-#include <mpfr.h>
 
 namespace sliverkit::io {
 
@@ -73,16 +72,6 @@ mpq_class parse_rational(const std::string& text) {
   mpq_class q = num / mpq_class(den);
   q.canonicalize();
   return q;
-}
-
-double nearest_double(const mpq_class& x) {
-  // mpq_get_d truncates; MPFR rounds correctly to nearest.
-  mpfr_t t;
-  mpfr_init2(t, 53);
-  mpfr_set_q(t, x.get_mpq_t(), MPFR_RNDN);
-  const double d = mpfr_get_d(t, MPFR_RNDN);
-  mpfr_clear(t);
-  return d;
 }
 
 }  // namespace sliverkit::io

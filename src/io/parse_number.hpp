@@ -17,7 +17,4 @@ struct ParseError : std::runtime_error {
 /// The exact rational written in `text`; throws ParseError naming the problem.
 mpq_class parse_rational(const std::string& text);
 
-/// The double nearest to the exact value of `text` (round-to-nearest of the rational).
-double nearest_double(const mpq_class& x);
-
 }  // namespace sliverkit::io

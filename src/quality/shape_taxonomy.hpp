@@ -31,12 +31,21 @@
 // four vertices.  The classification is evaluated in double precision: it is fuzzy by
 // definition, so a tetrahedron within rounding of a threshold may land on either side.
 #pragma once
-#include "quality/tetra_quality.hpp"
+#include "geometry/tetra_quality.hpp"
 
 #include <array>
 #include <string>
 
 namespace sliverkit::quality {
+
+// Per-tetrahedron measures live in geometry/tetra_quality.hpp.
+using geometry::DihedralAngle;
+using geometry::DihedralConvention;
+using geometry::SignedSquare;
+using geometry::TetraQuality;
+using geometry::tetra_quality;
+using geometry::Vec3;
+using geometry::Sign;
 
 enum class ShapeClass { good, spire, spear, spindle, spike, splinter, wedge, spade, cap, sliver };
 

@@ -28,7 +28,7 @@
 //   zeta: [0,5)  [5,10) [10,20) [20,40) [40,71]   (zeta <= arccos(1/3) = 70.53 degrees)
 #pragma once
 #include "quality/shape_taxonomy.hpp"
-#include "quality/tetra_quality.hpp"
+#include "geometry/tetra_quality.hpp"
 #include "triangulation/periodic_mesh.hpp"
 
 #include <nlohmann/json.hpp>
@@ -38,6 +38,15 @@
 #include <vector>
 
 namespace sliverkit::quality {
+
+// Per-tetrahedron measures live in geometry/tetra_quality.hpp.
+using geometry::DihedralAngle;
+using geometry::DihedralConvention;
+using geometry::SignedSquare;
+using geometry::TetraQuality;
+using geometry::tetra_quality;
+using geometry::Vec3;
+using geometry::Sign;
 
 using geometry::Exact;
 

@@ -6,7 +6,7 @@
 #include "triangulation/periodic_triangulation.hpp"
 
 #include "geometry/orthosphere.hpp"
-#include "quality/tetra_quality.hpp"
+#include "geometry/tetra_quality.hpp"
 #include "triangulation/refine.hpp"
 #include "triangulation/validate.hpp"
 
@@ -308,7 +308,7 @@ double ratio2_double(const std::array<Vec3<double>, 4>& v, Vec3<double>* centre,
   auto s = geometry::circumsphere(v[0], v[1], v[2], v[3]);
   if (!s) return HUGE_VAL;
   double l2 = HUGE_VAL;
-  for (const auto& e : quality::kEdges) l2 = std::min(l2, squared_distance(v[e[0]], v[e[1]]));
+  for (const auto& e : geometry::kEdges) l2 = std::min(l2, squared_distance(v[e[0]], v[e[1]]));
   *centre = s->point;
   *radius2 = s->weight;
   return s->weight / l2;
@@ -383,7 +383,7 @@ RefinementResult refine_to_ratio(const std::vector<Vec3<double>>& initial, const
           ve[i] = {Exact(p.x()) + tet[i].second.x(), Exact(p.y()) + tet[i].second.y(),
                    Exact(p.z()) + tet[i].second.z()};
         }
-        auto q = quality::tetra_quality(ve);
+        auto q = geometry::tetra_quality(ve);
         violates = !q || q->radius_edge2 > target2_exact;
         ++res.exact_threshold_decisions;
       }

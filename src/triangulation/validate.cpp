@@ -3,7 +3,7 @@
 
 #include "geometry/integer_scaling.hpp"
 #include "geometry/orthosphere.hpp"
-#include "quality/tetra_quality.hpp"
+#include "geometry/tetra_quality.hpp"
 
 #include <algorithm>
 #include <iterator>
@@ -354,7 +354,7 @@ ValidationReport is_regular_exact_bounded(const PeriodicMesh& mesh, const std::v
 std::vector<Exact> nearest_neighbour_distance2(const PeriodicMesh& delaunay) {
   std::vector<Exact> n2(delaunay.points.size(), Exact(-1));
   for (const auto& c : delaunay.cells)
-    for (const auto& e : quality::kEdges) {
+    for (const auto& e : geometry::kEdges) {
       const Exact d2 = geometry::squared_distance(delaunay.exact_point(c, e[0]), delaunay.exact_point(c, e[1]));
       for (int v : {c.vertex[e[0]], c.vertex[e[1]]})
         if (n2[v] < 0 || d2 < n2[v]) n2[v] = d2;
@@ -398,7 +398,7 @@ RadiusEdgeCertificate certify_radius_edge(const PeriodicMesh& mesh, double rho0)
     }
     auto s = geometry::circumsphere(v[0], v[1], v[2], v[3]);
     double l2_sup = HUGE_VAL, l2_inf = HUGE_VAL;
-    for (const auto& e : quality::kEdges) {
+    for (const auto& e : geometry::kEdges) {
       const Interval d = geometry::squared_distance(v[e[0]], v[e[1]]);
       l2_inf = std::min(l2_inf, d.inf());
       l2_sup = std::min(l2_sup, d.sup());
@@ -419,7 +419,7 @@ RadiusEdgeCertificate certify_radius_edge(const PeriodicMesh& mesh, double rho0)
   std::vector<char> done(mesh.cells.size(), 0);
   const auto exact_ratio = [&](int ci) {
     ++cert.exact_evaluations;
-    auto q = quality::tetra_quality(mesh.exact_tetrahedron(mesh.cells[ci]));
+    auto q = geometry::tetra_quality(mesh.exact_tetrahedron(mesh.cells[ci]));
     return q ? q->radius_edge2 : Exact(-1);  // a flat cell has no circumsphere
   };
   std::vector<int> violating_exact;

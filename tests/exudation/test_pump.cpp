@@ -11,7 +11,7 @@
 #include "exudation/pump.hpp"
 #include "geometry/existence_interval.hpp"
 #include "pointsets/generators.hpp"
-#include "quality/tetra_quality.hpp"
+#include "geometry/tetra_quality.hpp"
 #include "support/seed.hpp"
 #include "triangulation/periodic_triangulation.hpp"
 #include "triangulation/refine.hpp"
@@ -310,10 +310,10 @@ Exact exact_min_score(const Mesh& mesh, Criterion crit) {
   for (const auto& c : snap.cells) {
     std::array<geometry::Vec3<Exact>, 4> v;
     for (int i = 0; i < 4; ++i) v[i] = snap.exact_point(c, i);
-    const auto q = quality::tetra_quality(v);
+    const auto q = geometry::tetra_quality(v);
     REQUIRE(q);
     const Exact s = crit == Criterion::sigma ? Exact(q->sigma.square)
-                                             : Exact(q->min_dihedral(quality::DihedralConvention::folded).sin2);
+                                             : Exact(q->min_dihedral(geometry::DihedralConvention::folded).sin2);
     if (!best || s < *best) best = s;
   }
   return *best;

@@ -6,7 +6,7 @@
 #include "geometry/existence_interval.hpp"
 #include "geometry/orthosphere.hpp"
 #include "geometry/random_configuration.hpp"
-#include "quality/tetra_quality.hpp"
+#include "geometry/tetra_quality.hpp"
 #include "support/seed.hpp"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -106,7 +106,7 @@ TEST_CASE("circumradius and volume agree with CGAL's exact kernel", "[geometry][
       v[j] = convert<Exact>(c.tet[j].point);
       w[j] = KQ::Point_3(c.tet[j].point.x, c.tet[j].point.y, c.tet[j].point.z);
     }
-    auto q = sliverkit::quality::tetra_quality(v);
+    auto q = sliverkit::geometry::tetra_quality(v);
     REQUIRE(q.ok());
     REQUIRE(q->volume6 == 6 * kq.compute_volume_3_object()(w[0], w[1], w[2], w[3]));
     REQUIRE(q->circumradius2 == kq.compute_squared_radius_3_object()(w[0], w[1], w[2], w[3]));
@@ -115,7 +115,7 @@ TEST_CASE("circumradius and volume agree with CGAL's exact kernel", "[geometry][
     if (i % 3 == 0) {
       using Epick3 = Epick::Point_3;
       for (int e = 0; e < 6; ++e) {
-        const auto& k = sliverkit::quality::kEdges[e];
+        const auto& k = sliverkit::geometry::kEdges[e];
         const auto P = [&](int j) { return Epick3(c.tet[j].point.x, c.tet[j].point.y, c.tet[j].point.z); };
         const double ref = std::abs(CGAL::approximate_dihedral_angle(P(k[0]), P(k[1]), P(k[2]), P(k[3])));
         REQUIRE(q->dihedral[e].degrees() == Approx(ref).margin(1e-6));

@@ -6,7 +6,7 @@
 #include "geometry/apex.hpp"
 #include "geometry/orthosphere.hpp"
 #include "geometry/random_configuration.hpp"
-#include "quality/tetra_quality.hpp"
+#include "geometry/tetra_quality.hpp"
 #include "support/seed.hpp"
 
 #include <catch2/catch.hpp>
@@ -31,7 +31,7 @@ TEST_CASE("double path agrees with the exact path on well-conditioned input", "[
     const auto c = sampler.sample(ConfigurationKind::general, 0);
     const auto td = c.tet;
     const auto tq = convert_tet<Exact>(td);
-    auto qe = sliverkit::quality::tetra_quality<Exact>({tq[0].point, tq[1].point, tq[2].point, tq[3].point});
+    auto qe = sliverkit::geometry::tetra_quality<Exact>({tq[0].point, tq[1].point, tq[2].point, tq[3].point});
     // well-conditioned: volume and radius-edge ratio bounded
     if (!qe || abs(qe->volume6) < Exact(1, 20) || qe->radius_edge2 > 9) continue;
     ++tested;
@@ -48,7 +48,7 @@ TEST_CASE("double path agrees with the exact path on well-conditioned input", "[
     REQUIRE(fd.ok());
     CHECK(fd->HD0 == Approx(to_double(fe->HD0)).margin(1e-11));
     CHECK(fd->D2 == Approx(to_double(fe->D2)).margin(1e-11));
-    auto qd = sliverkit::quality::tetra_quality<double>({td[0].point, td[1].point, td[2].point, td[3].point});
+    auto qd = sliverkit::geometry::tetra_quality<double>({td[0].point, td[1].point, td[2].point, td[3].point});
     REQUIRE(qd.ok());
     CHECK(qd->sigma.to_double() == Approx(qe->sigma.to_double()).epsilon(1e-9));
     for (int e = 0; e < 6; ++e)
@@ -93,8 +93,8 @@ TEST_CASE("interval path encloses the exact value or flags ill-conditioning", "[
       REQUIRE(encloses(fi->D2, fe->D2));
     }
     // The sign of the volume (orientation) is certified or flagged, never wrong.
-    auto qi = sliverkit::quality::tetra_quality<Interval>({ti[0].point, ti[1].point, ti[2].point, ti[3].point});
-    auto qe = sliverkit::quality::tetra_quality<Exact>({tq[0].point, tq[1].point, tq[2].point, tq[3].point});
+    auto qi = sliverkit::geometry::tetra_quality<Interval>({ti[0].point, ti[1].point, ti[2].point, ti[3].point});
+    auto qe = sliverkit::geometry::tetra_quality<Exact>({tq[0].point, tq[1].point, tq[2].point, tq[3].point});
     if (qi.ok()) REQUIRE(qi->sigma.sign == qe->sigma.sign);
     ++certified;
   }

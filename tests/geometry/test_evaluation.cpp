@@ -35,7 +35,7 @@ void require_matches_reference(const TetrahedronEvaluation<Exact>& ev,
   require_same_interval(ev.existence.unrestricted, w->unrestricted);
   require_same_interval(ev.existence.weight, w->weight);
   require_same_interval(ev.existence.in_weight, w->in_weight);
-  const auto q = sliverkit::quality::tetra_quality<Exact>({t[0].point, t[1].point, t[2].point, t[3].point});
+  const auto q = sliverkit::geometry::tetra_quality<Exact>({t[0].point, t[1].point, t[2].point, t[3].point});
   REQUIRE(ev.sigma.sign == q->sigma.sign);
   REQUIRE(ev.sigma.square == q->sigma.square);
 }

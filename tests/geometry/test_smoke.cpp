@@ -2,7 +2,7 @@
 // Hand-checked values of the constructions on a small exact configuration.
 #include "geometry/apex.hpp"
 #include "geometry/existence_interval.hpp"
-#include "quality/tetra_quality.hpp"
+#include "geometry/tetra_quality.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -14,7 +14,7 @@ TEST_CASE("unit corner tetrahedron by hand", "[geometry]") {
   REQUIRE(z.ok());
   CHECK(z->point.x == Exact(1, 2));
   CHECK(z->weight == Exact(3, 4));
-  auto q = sliverkit::quality::tetra_quality<Exact>({o, a, b, c});
+  auto q = sliverkit::geometry::tetra_quality<Exact>({o, a, b, c});
   REQUIRE(q.ok());
   CHECK(q->volume6 == 1);
   CHECK(q->shortest_edge2 == 1);
@@ -42,6 +42,6 @@ TEST_CASE("degenerate input is reported, never divided by", "[geometry]") {
   CHECK(circumcircle(o, a, Vec3<Exact>{2, 0, 0}).status() == Status::degenerate);
   CHECK(circumsphere(o, o, a, b).status() == Status::degenerate);
   CHECK(apex_frame<Exact>(d, {o, 0}, {a, 0}, {b, 0}).status() == Status::degenerate);
-  CHECK_FALSE(sliverkit::quality::tetra_quality<Exact>({o, a, b, d}).ok());
+  CHECK_FALSE(sliverkit::geometry::tetra_quality<Exact>({o, a, b, d}).ok());
   CHECK(weight_interval<Exact>(o, {a, o}, Exact(1, 4)).status() == Status::degenerate);
 }

@@ -5,7 +5,7 @@
 // the exact Weight Property check.
 #include "geometry/orthosphere.hpp"
 #include "pointsets/generators.hpp"
-#include "quality/tetra_quality.hpp"
+#include "geometry/tetra_quality.hpp"
 #include "support/seed.hpp"
 #include "triangulation/periodic_triangulation.hpp"
 #include "triangulation/refine.hpp"
@@ -149,7 +149,7 @@ TEST_CASE("refinement reaches Ratio Property [rho0] for rho0 in {1, 1.5, 2}", "[
     CHECK(cert.max_ratio2 == r.max_ratio2);
     // independent recomputation of the maximum, exactly, over all cells
     Exact worst = 0;
-    for (const auto& c : mesh.cells) worst = std::max(worst, quality::tetra_quality(mesh.exact_tetrahedron(c))->radius_edge2);
+    for (const auto& c : mesh.cells) worst = std::max(worst, geometry::tetra_quality(mesh.exact_tetrahedron(c))->radius_edge2);
     CHECK(worst == cert.max_ratio2);
     CHECK(is_delaunay_exact(mesh).ok);
   }

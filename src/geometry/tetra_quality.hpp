@@ -15,13 +15,8 @@
 #include <array>
 #include <cmath>
 
-namespace sliverkit::quality {
+namespace sliverkit::geometry {
 
-using geometry::Outcome;
-using geometry::Sign;
-using geometry::sign_of;
-using geometry::Status;
-using geometry::Vec3;
 
 /// x = sign * sqrt(square), for quantities that are exact only as squares.
 template <class FT>
@@ -130,4 +125,4 @@ Outcome<TetraQuality<FT>> tetra_quality(const std::array<Vec3<FT>, 4>& v) {
   return t;
 }
 
-}  // namespace sliverkit::quality
+}  // namespace sliverkit::geometry

@@ -12,13 +12,11 @@
 #include <string>
 #include <vector>
 
-namespace sliverkit::quality {
-
-using io::PlotError;  ///< gnuplot is missing or failed (src/io/gnuplot.hpp)
+namespace sliverkit::io {
 
 /// The PNG bytes of the ratio-angle plot of `cells` (flat cells are skipped), zeta in
 /// `convention`.  Data and script go to a private temporary directory, removed afterwards.
-std::string ratio_angle_plot_png(const std::vector<CellMeasures>& cells, DihedralConvention convention,
+std::string ratio_angle_plot_png(const std::vector<quality::CellMeasures>& cells, geometry::DihedralConvention convention,
                                  const std::string& title);
 
-}  // namespace sliverkit::quality
+}  // namespace sliverkit::io

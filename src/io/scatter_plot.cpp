@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "quality/scatter_plot.hpp"
+#include "io/scatter_plot.hpp"
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -12,25 +12,27 @@
 #include <fstream>
 #include <sstream>
 
-namespace sliverkit::quality {
+namespace sliverkit::io {
 namespace {
+
+using geometry::DihedralConvention;
+using quality::kShapeClassCount;
+using quality::ShapeClass;
 
 // good in grey (the bulk), the nine classes in distinct colours, slivers in black.
 constexpr const char* kColours[kShapeClassCount] = {"#b0b0b0", "#e41a1c", "#377eb8", "#4daf4a", "#984ea3",
                                                     "#ff7f00", "#a65628", "#f781bf", "#00a0c0", "#000000"};
 
-using io::gnuplot_string;
-
 }  // namespace
 
-std::string ratio_angle_plot_png(const std::vector<CellMeasures>& cells, DihedralConvention convention,
+std::string ratio_angle_plot_png(const std::vector<quality::CellMeasures>& cells, geometry::DihedralConvention convention,
                                  const std::string& title) {
   double max_rl = 10;
   std::ostringstream out;
   {
     // One block per shape class (blank-line separated: gnuplot's "index").
     for (int k = 0; k < kShapeClassCount; ++k) {
-      out << "# " << to_string(static_cast<ShapeClass>(k)) << "\n";
+      out << "# " << quality::to_string(static_cast<ShapeClass>(k)) << "\n";
       bool any = false;
       for (const auto& c : cells) {
         if (c.degenerate || static_cast<int>(c.shape) != k) continue;
@@ -64,10 +66,10 @@ std::string ratio_angle_plot_png(const std::vector<CellMeasures>& cells, Dihedra
     for (int k = 0; k < kShapeClassCount; ++k)
       gp << (k ? ", " : "") << "\"cells.dat\" index " << k
          << " using 1:2 with points pt 7 ps " << (k == 0 ? "0.2" : "0.35") << " lc rgb \"" << kColours[k] << "\" title "
-         << gnuplot_string(to_string(static_cast<ShapeClass>(k)));
+         << gnuplot_string(quality::to_string(static_cast<ShapeClass>(k)));
     gp << "\n";
   }
   return io::gnuplot_png(gp.str(), {{"cells.dat", out.str()}});
 }
 
-}  // namespace sliverkit::quality
+}  // namespace sliverkit::io
