@@ -2,6 +2,8 @@
 // Subcommand registry: every src/cli/cmd_<name>.cpp registers one subcommand with a
 // static CommandRegistrar, so main.cpp never needs editing when a command is added.
 #pragma once
+#include "io/atomic_file.hpp"
+
 #include <CLI/CLI.hpp>
 #include <functional>
 #include <stdexcept>
@@ -10,11 +12,9 @@
 
 namespace sliverkit::cli {
 
-/// Thrown for any bad input (malformed file, NaN, degenerate geometry, parameter out of
-/// range).  main() prints "sliverkit: error: <what>" on one line and exits with code 2.
-struct InputError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+/// Bad input (io/atomic_file.hpp): main() prints "sliverkit: error: <what>", exit code 2.
+using io::InputError;
+using io::write_file_atomically;
 
 /// setup(sub) declares the subcommand's options on `sub` and returns the action that
 /// runs after parsing; the action's return value is the process exit code.
@@ -33,9 +33,5 @@ struct CommandRegistrar {
     command_registry().push_back({std::move(name), std::move(summary), std::move(setup)});
   }
 };
-
-/// Writes `content` to `path` atomically: a temporary beside it, then rename, so a failed
-/// run never leaves a half-written file.  Throws InputError if the directory is unwritable.
-void write_file_atomically(const std::string& path, const std::string& content);
 
 }  // namespace sliverkit::cli

@@ -2,11 +2,10 @@
 // The `sliverkit` command: dispatches to the registered subcommands (command.hpp).
 #include "sliverkit_revision.h"
 #include "cli/command.hpp"
+#include "constants/parameters.hpp"
 
 #include <algorithm>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 
@@ -15,34 +14,6 @@ namespace sliverkit::cli {
 std::vector<CommandSpec>& command_registry() {
   static std::vector<CommandSpec> registry;
   return registry;
-}
-
-void write_file_atomically(const std::string& path, const std::string& content) {
-  namespace fs = std::filesystem;
-  const fs::path target(path);
-  if (target.has_parent_path()) {
-    std::error_code ec;
-    fs::create_directories(target.parent_path(), ec);
-    if (ec) throw InputError("cannot create directory " + target.parent_path().string());
-  }
-  const fs::path tmp = target.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError("cannot write " + tmp.string());
-    out << content;
-    out.flush();
-    if (!out) {
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      throw InputError("write failed for " + tmp.string());
-    }
-  }
-  std::error_code ec;
-  fs::rename(tmp, target, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw InputError("cannot rename " + tmp.string() + " to " + path);
-  }
 }
 
 }  // namespace sliverkit::cli
@@ -77,6 +48,9 @@ int main(int argc, char** argv) {
     for (auto& [sub, action] : actions)
       if (sub->parsed()) return action();
   } catch (const InputError& e) {
+    std::cerr << "sliverkit: error: " << e.what() << "\n";
+    return 2;
+  } catch (const sliverkit::constants::ParameterError& e) {  // a parameter out of range is bad input
     std::cerr << "sliverkit: error: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {

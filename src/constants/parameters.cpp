@@ -2,6 +2,8 @@
 // Exact decimal parameters and grids; see parameters.hpp.
 #include "constants/parameters.hpp"
 
+#include <cmath>
+
 #include <cctype>
 
 namespace sliverkit::constants {
@@ -127,6 +129,21 @@ void check_parameters(const mpq_class& rho0, const mpq_class& omega0) {
     throw ParameterError("rho0 must be at least sqrt(6)/4 ~ 0.6124 (no tetrahedron has a "
                          "smaller radius-edge ratio, Section 2; Claim 6's arcsin(1/(2 rho0)) "
                          "needs rho0 >= 1/2), got " + format_decimal(rho0));
+}
+
+bool rho0_in_range(double rho0) {
+  if (!(rho0 > 0) || !std::isfinite(rho0)) return false;
+  const mpq_class r(rho0);  // the exact value of the double
+  return r * r >= mpq_class(3, 8);
+}
+
+void check_omega0(double omega0, const std::string& what) {
+  if (!(std::isfinite(omega0) && mpq_class(omega0) > 0 && mpq_class(omega0) < mpq_class(1, 2)))
+    throw ParameterError(what + " must lie in (0, 1/2)");
+}
+
+void check_rho0(double rho0, const std::string& what) {
+  if (!rho0_in_range(rho0)) throw ParameterError(what + " must be at least sqrt(6)/4 ~ 0.6124");
 }
 
 }  // namespace sliverkit::constants

@@ -42,4 +42,13 @@ std::string format_decimal(const mpq_class& q);
 /// Throws ParameterError naming the constraint.
 void check_parameters(const mpq_class& rho0, const mpq_class& omega0);
 
+/// The same two ranges for the parameters of a run, which stay the doubles the user typed
+/// (the exactness contract: the truth is the exact value of that double), decided exactly
+/// on that value.  The message is "<what> must lie in (0, 1/2)" and "<what> must be at
+/// least sqrt(6)/4 ~ 0.6124": the one home of both checks for every command and engine.
+void check_omega0(double omega0, const std::string& what = "omega0");
+void check_rho0(double rho0, const std::string& what = "rho0");
+/// True when rho0 >= sqrt(6)/4 exactly (NaN: false).
+bool rho0_in_range(double rho0);
+
 }  // namespace sliverkit::constants
