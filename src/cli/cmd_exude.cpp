@@ -4,7 +4,7 @@
 // before/after statistics.
 #include "cli/command.hpp"
 #include "cli/exude_pipeline.hpp"
-#include "cli/point_source.hpp"
+#include "studies/point_source.hpp"
 #include "exudation/exude.hpp"
 #include "io/mesh_writer.hpp"
 #include "io/parse_number.hpp"
@@ -76,7 +76,7 @@ nlohmann::json run_exudation(const ExudeCliOptions& o) {
   if (o.points.empty() && !(o.rho0 >= std::sqrt(6.0) / 4))
     throw InputError("--rho0 must be at least sqrt(6)/4 ~ 0.6124");
   const std::vector<geometry::Vec3<double>> pts =
-      load_points(PointSource{o.points, o.n, o.rho0, o.seed, o.generator}, r);
+      studies::load_points(studies::PointSource{o.points, o.n, o.rho0, o.seed, o.generator}, r);
   triangulation::PeriodicMesh del;
   auto t0 = std::chrono::steady_clock::now();
   try {

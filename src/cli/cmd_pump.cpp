@@ -7,7 +7,7 @@
 // verified exactly, as `sliverkit exude` would apply it.  The double sweep runs beside it and
 // its proposal is compared.  --plot draws the skyline as the theory paper's Fig. 12.
 #include "cli/command.hpp"
-#include "cli/point_source.hpp"
+#include "studies/point_source.hpp"
 #include "io/gnuplot.hpp"
 #include "exudation/mesh.hpp"
 #include "exudation/pump.hpp"
@@ -165,7 +165,7 @@ nlohmann::json pump_report(const PumpOptions& o) {
     throw InputError("--plot: the file name must end in .png, got '" + o.plot + "'");
   nlohmann::json r;
   const std::vector<geometry::Vec3<double>> pts =
-      load_points(PointSource{o.points, static_cast<size_t>(o.n), o.rho0, o.seed, o.generator}, r);
+      studies::load_points(studies::PointSource{o.points, static_cast<size_t>(o.n), o.rho0, o.seed, o.generator}, r);
   if (o.vertex >= static_cast<long>(pts.size()))
     throw InputError("--vertex " + std::to_string(o.vertex) + " is out of range: the point set has " +
                      std::to_string(pts.size()) + " vertices (0.." + std::to_string(pts.size() - 1) + ")");

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
-#include "cli/point_source.hpp"
+#include "studies/point_source.hpp"
 
-#include "cli/command.hpp"
+#include "constants/parameters.hpp"
+#include "io/atomic_file.hpp"
 #include "io/point_file.hpp"
 #include "pointsets/generators.hpp"
 #include "triangulation/periodic_triangulation.hpp"
@@ -10,7 +11,7 @@
 #include <chrono>
 #include <cmath>
 
-namespace sliverkit::cli {
+namespace sliverkit::studies {
 
 std::vector<geometry::Vec3<double>> load_points(const PointSource& s, nlohmann::json& record) {
   if (!s.file.empty()) {
@@ -18,17 +19,17 @@ std::vector<geometry::Vec3<double>> load_points(const PointSource& s, nlohmann::
       record["input"] = s.file;
       return io::read_points(s.file);
     } catch (const io::PointFileError& e) {
-      throw InputError(e.what());
+      throw io::InputError(e.what());
     }
   }
-  if (s.n < 4) throw InputError("give --points FILE or --n N (N >= 4) with --rho0 R --seed S");
-  if (s.rho0 != 0 && !(s.rho0 >= std::sqrt(6.0) / 4))
-    throw InputError("--rho0 must be 0 (no refinement) or at least sqrt(6)/4 ~ 0.6124");
+  if (s.n < 4) throw io::InputError("give --points FILE or --n N (N >= 4) with --rho0 R --seed S");
+  if (s.rho0 != 0 && !constants::rho0_in_range(s.rho0))
+    throw io::InputError("--rho0 must be 0 (no refinement) or at least sqrt(6)/4 ~ 0.6124");
   pointsets::GeneratorOptions g;
   try {
     g.generator = pointsets::parse_generator(s.generator);
   } catch (const std::invalid_argument& e) {
-    throw InputError(e.what());
+    throw io::InputError(e.what());
   }
   g.n = s.n;
   g.seed = s.seed;
@@ -46,8 +47,8 @@ std::vector<geometry::Vec3<double>> load_points(const PointSource& s, nlohmann::
         {"seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()}};
     return ref.points;
   } catch (const triangulation::TriangulationError& e) {
-    throw InputError(e.what());
+    throw io::InputError(e.what());
   }
 }
 
-}  // namespace sliverkit::cli
+}  // namespace sliverkit::studies

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-namespace sliverkit::cli {
+namespace sliverkit::studies {
 
 struct PointSource {
   std::string file;  ///< read this file if set ...
@@ -22,7 +22,7 @@ struct PointSource {
 };
 
 /// The points; `record` receives where they came from ("input", or "refinement" with the
-/// achieved max r/l and seconds).  Bad options or files throw InputError.
+/// achieved max r/l and seconds).  Bad options or files throw io::InputError.
 std::vector<geometry::Vec3<double>> load_points(const PointSource& source, nlohmann::json& record);
 
-}  // namespace sliverkit::cli
+}  // namespace sliverkit::studies
