@@ -7,7 +7,8 @@
 #   scripts/golden_outputs.sh --compare DIR_A DIR_B    # byte comparison, timing and revision aside
 # The comparison normalizes only what is not deterministic by design: JSON keys containing
 # "seconds", "revision" or "_over_delaunay" (a ratio of two timings), CSV columns of the same
-# names, and in text "<number> s" durations, "Nx the Delaunay" ratios and revision hashes.
+# names, and in text "<number> s" durations, "Nx the Delaunay" ratios, revision hashes and
+# whole lines that mention seconds (table rows of timings).
 set -u
 normalize() {  # normalize FILE -> stdout
   python3 - "$1" <<'PY'
@@ -42,7 +43,7 @@ except UnicodeDecodeError:
 t = re.sub(r"[0-9]+(\.[0-9]+)?(e[-+]?[0-9]+)? ?s\b", "<t>s", t)
 t = re.sub(r"[0-9.]+x the Delaunay", "<r>x the Delaunay", t)
 t = re.sub(r"\b[0-9a-f]{7,40}(-dirty)?\b", "<rev>", t)
-t = re.sub(r'"seconds[a-z_]*": [-0-9.e+]+', '"seconds": <t>', t)
+t = "\n".join("<timing line>" if re.search(r"seconds|_over_delaunay", l, re.I) else l for l in t.split("\n"))
 sys.stdout.write(t)
 PY
 }
