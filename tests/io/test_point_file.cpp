@@ -7,7 +7,6 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -160,21 +159,13 @@ TEST_CASE("malformed .pts files are rejected naming file and line", "[io]") {
   CHECK(parse_points("sliverkit-points 1 1\n0x1p-1 0x1p-2 0x1p-3\n\n\n", "b.pts", f).size() == 1);
 }
 
-TEST_CASE("reading and writing 10^6 points is fast", "[io][slow]") {
-  std::mt19937_64 g(sliverkit::testing::test_seed("point file speed"));
+// Speed: experiments/bench_statistics_io (benchmarks, not timed tests).
+TEST_CASE("10^6 points round-trip through .pts bit for bit, through .xyz in count", "[io][slow]") {
+  std::mt19937_64 g(sliverkit::testing::test_seed("point file round trip"));
   std::vector<Vec3<double>> pts(1000000);
   for (auto& p : pts) p = {static_cast<double>(g() >> 11) * 0x1p-53, static_cast<double>(g() >> 11) * 0x1p-53,
                            static_cast<double>(g() >> 11) * 0x1p-53};
-  for (PointFormat f : {PointFormat::pts, PointFormat::xyz}) {
-    const auto t0 = std::chrono::steady_clock::now();
-    const std::string text = format_points(pts, f);
-    const auto t1 = std::chrono::steady_clock::now();
-    const auto back = parse_points(text, "mem", f);
-    const auto t2 = std::chrono::steady_clock::now();
-    std::printf("[speed] %s: write %.3f s, read %.3f s for 10^6 points (%.1f MB)\n",
-                f == PointFormat::pts ? "pts" : "xyz", std::chrono::duration<double>(t1 - t0).count(),
-                std::chrono::duration<double>(t2 - t1).count(), text.size() / 1e6);
-    REQUIRE(back.size() == pts.size());
-    CHECK(std::chrono::duration<double>(t2 - t0).count() < 20.0);
-  }
+  const auto back = parse_points(format_points(pts, PointFormat::pts), "mem", PointFormat::pts);
+  CHECK(back == pts);
+  CHECK(parse_points(format_points(pts, PointFormat::xyz), "mem", PointFormat::xyz).size() == pts.size());
 }

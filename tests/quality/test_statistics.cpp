@@ -11,7 +11,6 @@
 #include <mpfr.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <random>
 
@@ -290,14 +289,4 @@ TEST_CASE("compare_with_degrees decides exactly against irrational thresholds", 
   CHECK(compare_with_degrees({below, Sign::negative}, 5, F) == Sign::negative);
   CHECK(compare_with_degrees({Exact(1, 4), Sign::positive}, 30, T) == Sign::zero);
   CHECK_THROWS(compare_with_degrees({Exact(1, 4), Sign::positive}, 90, T));
-}
-
-TEST_CASE("statistics of 600k cells take well under 10 s", "[quality][statistics][slow]") {
-  std::mt19937_64 g(sliverkit::testing::test_seed("statistics speed"));
-  const PeriodicMesh m = boundary_mesh(g, 600000);
-  const auto t0 = std::chrono::steady_clock::now();
-  const Statistics s = compute_statistics(m);
-  const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("[speed] statistics of %ld cells: %.3f s (%ld cells evaluated exactly)\n", s.tetrahedra, t, s.exact_cells);
-  CHECK(t < 10.0);
 }
