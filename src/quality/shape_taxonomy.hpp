@@ -38,7 +38,7 @@
 
 namespace sliverkit::quality {
 
-// Per-tetrahedron measures live in geometry/tetra_quality.hpp.
+// Per-tetrahedron measures live in geometry/tetra_quality.hpp; quality uses their names.
 using geometry::DihedralAngle;
 using geometry::DihedralConvention;
 using geometry::SignedSquare;

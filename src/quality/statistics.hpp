@@ -39,20 +39,7 @@
 
 namespace sliverkit::quality {
 
-// Per-tetrahedron measures live in geometry/tetra_quality.hpp.
-using geometry::DihedralAngle;
-using geometry::DihedralConvention;
-using geometry::SignedSquare;
-using geometry::TetraQuality;
-using geometry::tetra_quality;
-using geometry::Vec3;
-using geometry::Sign;
-using geometry::sign_of;
-using geometry::Outcome;
-using geometry::Status;
-using geometry::kEdges;
-using geometry::compare_angles;
-using geometry::squared_distance;
+// The per-tetrahedron names of geometry/ are declared in quality by shape_taxonomy.hpp.
 
 using geometry::Exact;
 
