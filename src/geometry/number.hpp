@@ -36,7 +36,7 @@ inline Sign sign_of(const Interval& x) {
 inline int to_int(Sign s) { return s == Sign::uncertain ? 0 : static_cast<int>(s); }
 
 inline double to_double(double x) { return x; }
-inline double to_double(const Exact& x) { return x.get_d(); }
+inline double to_double(const Exact& x) { return x.get_d(); }  ///< truncates: for reports (Convert rounds)
 inline double to_double(const Interval& x) { return CGAL::to_double(x); }
 
 /// The double nearest to x (round to nearest, ties to even; MPFR: mpq_get_d truncates).
@@ -50,7 +50,7 @@ inline Exact exact(double x) { return Exact(x); }
 template <class To> struct Convert;
 template <> struct Convert<double> {
   static double from(double x) { return x; }
-  static double from(const Exact& x) { return x.get_d(); }
+  static double from(const Exact& x) { return nearest_double(x); }
 };
 template <> struct Convert<Exact> {
   static Exact from(double x) { return Exact(x); }
