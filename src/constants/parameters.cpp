@@ -120,7 +120,7 @@ std::string format_decimal(const mpq_class& q_in) {
 }
 
 void check_parameters(const mpq_class& rho0, const mpq_class& omega0) {
-  if (!(omega0 > 0 && omega0 < mpq_class(1, 2)))
+  if (!omega0_in_range(omega0))
     throw ParameterError("omega0 must lie in the open interval (0, 1/2) (Weight Property "
                          "[omega0], Section 4; c4 = sqrt(1 - 4 omega0^2) needs omega0 < 1/2), got " +
                          format_decimal(omega0));
@@ -137,8 +137,10 @@ bool rho0_in_range(double rho0) {
   return r * r >= mpq_class(3, 8);
 }
 
+bool omega0_in_range(const mpq_class& omega0) { return omega0 > 0 && omega0 < mpq_class(1, 2); }
+
 void check_omega0(double omega0, const std::string& what) {
-  if (!(std::isfinite(omega0) && mpq_class(omega0) > 0 && mpq_class(omega0) < mpq_class(1, 2)))
+  if (!(std::isfinite(omega0) && omega0_in_range(mpq_class(omega0))))
     throw ParameterError(what + " must lie in (0, 1/2)");
 }
 

@@ -50,5 +50,7 @@ void check_omega0(double omega0, const std::string& what = "omega0");
 void check_rho0(double rho0, const std::string& what = "rho0");
 /// True when rho0 >= sqrt(6)/4 exactly (NaN: false).
 bool rho0_in_range(double rho0);
+/// True when 0 < omega0 < 1/2 (exact; also for an omega0 typed as a fraction, `tet --omega0 1/3`).
+bool omega0_in_range(const mpq_class& omega0);
 
 }  // namespace sliverkit::constants
