@@ -24,11 +24,11 @@
 #include "cli/command.hpp"
 #include "cli/exude_pipeline.hpp"
 #include "io/gnuplot.hpp"
-#include "cli/tet_report.hpp"
 #include "io/point_file.hpp"
 #include "pointsets/generators.hpp"
 #include "io/scatter_plot.hpp"
 #include "quality/statistics.hpp"
+#include "studies/tet_report.hpp"
 #include "triangulation/periodic_triangulation.hpp"
 #include "triangulation/refine.hpp"
 
@@ -53,6 +53,10 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+using geometry::Exact;
+using geometry::WeightedPoint;
+using studies::TetInput;
+using studies::render_tet_report;
 
 constexpr size_t kDefaultN = 2000;  // see the header comment: about 1.5-2 minutes here
 constexpr size_t kQuickN = 100;     // --quick (tests): a few seconds

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 // `sliverkit tet`: the researcher's calculator for one weighted tetrahedron.
 #include "cli/command.hpp"
-#include "cli/tet_report.hpp"
 #include "io/parse_number.hpp"
+#include "studies/tet_report.hpp"
 
 #include <iostream>
 #include <memory>
@@ -10,19 +10,14 @@
 namespace sliverkit::cli {
 namespace {
 
+using namespace studies;
+
 struct TetOptions {
   std::vector<std::string> points, others;
   std::string omega0 = "0.45";
   bool json = false, allow_any_weight = false, as_double = false;
   std::string out;
 };
-
-/// Rounds every coordinate and weight to the nearest double (the kit's contract: doubles
-/// are the inputs, their exact values the truth).
-WeightedPoint<Exact> rounded(const WeightedPoint<Exact>& w) {
-  const auto r = [](const Exact& x) { return Exact(geometry::nearest_double(x)); };
-  return {{r(w.point.x), r(w.point.y), r(w.point.z)}, r(w.weight)};
-}
 
 int run_tet(const TetOptions& o) {
   if (o.points.size() != 4)
@@ -36,10 +31,7 @@ int run_tet(const TetOptions& o) {
   } catch (const io::ParseError& e) {
     throw InputError(std::string("--omega0: ") + e.what());
   }
-  if (o.as_double) {
-    for (auto& p : in.tet) p = rounded(p);
-    for (auto& p : in.others) p = rounded(p);
-  }
+  if (o.as_double) in = rounded_to_doubles(in);
   validate(in, o.allow_any_weight);
   const auto report = tet_report(in);
   const std::string text = o.json ? report.dump(2) + "\n" : render_tet_report(report);

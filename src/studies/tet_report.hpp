@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-namespace sliverkit::cli {
+namespace sliverkit::studies {
 
 using geometry::Exact;
 using geometry::WeightedPoint;
@@ -35,4 +35,8 @@ nlohmann::json tet_report(const TetInput& in);
 /// Human-readable rendering of tet_report().
 std::string render_tet_report(const nlohmann::json& report);
 
-}  // namespace sliverkit::cli
+/// Every coordinate and weight rounded to the nearest double (`tet --as-double`: the kit's
+/// contract is that doubles are the inputs and their exact values the truth).
+TetInput rounded_to_doubles(TetInput in);
+
+}  // namespace sliverkit::studies

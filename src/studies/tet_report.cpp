@@ -1,17 +1,20 @@
 // SPDX-License-Identifier: MIT
-#include "cli/tet_report.hpp"
+#include "studies/tet_report.hpp"
 
-#include "cli/command.hpp"
+#include "constants/parameters.hpp"
 #include "geometry/apex.hpp"
 #include "geometry/existence_interval.hpp"
-#include "io/parse_number.hpp"
 #include "geometry/tetra_quality.hpp"
+#include "io/atomic_file.hpp"
+#include "io/parse_number.hpp"
 
 #include <cmath>
 #include <iomanip>
 #include <sstream>
 
-namespace sliverkit::cli {
+namespace sliverkit::studies {
+
+using io::InputError;
 
 using namespace geometry;
 using geometry::DihedralConvention;
@@ -43,6 +46,14 @@ WeightedPoint<Exact> parse_weighted_point(const std::string& text, const std::st
   return {{v[0], v[1], v[2]}, v[3]};
 }
 
+TetInput rounded_to_doubles(TetInput in) {
+  const auto r = [](const Exact& x) { return Exact(geometry::nearest_double(x)); };
+  const auto round = [&](WeightedPoint<Exact>& w) { w = {{r(w.point.x), r(w.point.y), r(w.point.z)}, r(w.weight)}; };
+  for (auto& p : in.tet) round(p);
+  for (auto& p : in.others) round(p);
+  return in;
+}
+
 namespace {
 
 std::string point_name(int i) { return std::string(1, "pqrs"[i]); }
@@ -70,7 +81,7 @@ double root(const Exact& x) { return std::sqrt(std::max(0.0, dec(x))); }
 }  // namespace
 
 void validate(const TetInput& in, bool allow_any_weight) {
-  if (!(in.omega0 > 0 && in.omega0 < Exact(1, 2)))
+  if (!constants::omega0_in_range(in.omega0))
     throw InputError("omega0 must lie in (0, 1/2), got " + to_string(in.omega0));
   std::vector<WeightedPoint<Exact>> all(in.tet.begin(), in.tet.end());
   all.insert(all.end(), in.others.begin(), in.others.end());
@@ -254,4 +265,4 @@ std::string render_tet_report(const nlohmann::json& r) {
   return os.str();
 }
 
-}  // namespace sliverkit::cli
+}  // namespace sliverkit::studies
