@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "bounded/pipeline.hpp"
 
+#include "constants/parameters.hpp"
 #include "exudation/mesh.hpp"
 #include "geometry/orthosphere.hpp"
 
@@ -138,8 +139,8 @@ ExudationStage exudation_stage(const BoundedMesh& R, const EquatorSpheres& spher
 }
 
 PipelineResult run_pipeline(const Surface& input, const PipelineOptions& o) {
-  if (!(o.omega0 > 0 && o.omega0 < 0.5)) throw std::invalid_argument("omega0 must lie in (0, 1/2)");
-  if (!(o.ratio >= std::sqrt(6.0) / 4)) throw std::invalid_argument("the ratio threshold must be at least sqrt(6)/4");
+  constants::check_omega0(o.omega0, "omega0");  // ParameterError, a std::invalid_argument
+  constants::check_rho0(o.ratio, "the ratio threshold");
   const auto say = [&](const std::string& s) {
     if (o.progress) o.progress(s);
   };
