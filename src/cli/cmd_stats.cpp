@@ -1,23 +1,17 @@
 // SPDX-License-Identifier: MIT
-// `sliverkit stats FILE`: the periodic Delaunay triangulation of a point file and its quality
-// statistics as both papers report them (quality/statistics.hpp), as a table or JSON; the
-// ratio-angle plot of the experimental paper's Fig. 3 (--plot) and the mesh with per-cell
-// fields (--mesh).  Exact validation (issue 4, "--self-check") runs by default: the
-// triangulation is proved to be the periodic Delaunay triangulation of the file's points
-// (triangulation::is_delaunay_exact), and with --rho0 R its Ratio Property [R] is certified
-// exactly; a failed validation is an error (one line, exit 2, no output).  Output is
-// deterministic: the same file gives the same bytes.
+// `sliverkit stats FILE`: the periodic Delaunay triangulation of a point file, validated
+// exactly (by default), and its quality statistics as both papers report them
+// (studies/stats_report.hpp), as a table or JSON; the ratio-angle plot of the experimental
+// paper's Fig. 3 (--plot) and the mesh with per-cell fields (--mesh).  A failed validation
+// is an error (one line, exit 2, no output).  The same file gives the same bytes.
 #include "cli/command.hpp"
+#include "io/format_number.hpp"
 #include "io/mesh_writer.hpp"
 #include "io/parse_number.hpp"
-#include "io/point_file.hpp"
 #include "io/scatter_plot.hpp"
-#include "quality/statistics.hpp"
-#include "triangulation/periodic_triangulation.hpp"
-#include "triangulation/validate.hpp"
+#include "studies/stats_report.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <iostream>
 #include <memory>
 
@@ -35,43 +29,6 @@ struct StatsOptions {
   double rho0 = 0;         ///< > 0: also certify Ratio Property [rho0] exactly
 };
 
-/// The exact validators' report as JSON (the "validation" key); no timings, so the output
-/// stays deterministic.
-nlohmann::json validation_json(const triangulation::ValidationReport& v,
-                               const triangulation::RadiusEdgeCertificate* rc, double rho0) {
-  nlohmann::json j = {{"ok", v.ok},
-                      {"delaunay_exact", v.ok},
-                      {"cells", v.cells},
-                      {"facets", v.facets},
-                      {"non_regular_facets", v.non_regular_facets},
-                      {"cospherical_facets", v.cospherical_facets},
-                      {"non_positive_cells", v.non_positive_cells},
-                      {"adjacency_errors", v.adjacency_errors},
-                      {"missing_vertices", v.missing_vertices},
-                      {"volume_is_one", v.volume_is_one},
-                      {"filter_failures", v.filter_failures},
-                      {"problem", v.first_problem},
-                      {"ratio_property", nullptr}};
-  if (rc) {
-    const bool ok = rc->violating.empty();
-    j["ratio_property"] = {{"rho0", rho0},
-                           {"ok", ok},
-                           {"max_radius_edge", std::sqrt(rc->max_ratio2.get_d())},
-                           {"max_radius_edge2_exact", rc->max_ratio2.get_str()},
-                           {"worst_cell", rc->worst_cell},
-                           {"violating_cells", rc->violating.size()},
-                           {"exact_evaluations", rc->exact_evaluations}};
-    j["ok"] = v.ok && ok;
-  }
-  return j;
-}
-
-std::string fuzzy_text(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", x);
-  return buf;
-}
-
 int run_stats(const StatsOptions& o) {
   quality::StatisticsOptions so;
   try {
@@ -81,7 +38,7 @@ int run_stats(const StatsOptions& o) {
   }
   if (so.sliver_sigma <= 0) throw InputError("--sliver-sigma must be positive, got " + o.sliver_sigma);
   if (!quality::valid_fuzzy_epsilon(o.fuzzy))
-    throw InputError("--fuzzy must lie in (0, 1/3) (the taxonomy's eps), got " + fuzzy_text(o.fuzzy));
+    throw InputError("--fuzzy must lie in (0, 1/3) (the taxonomy's eps), got " + io::format_double(o.fuzzy, "%g"));
   geometry::DihedralConvention conv;
   if (o.convention == "true")
     conv = geometry::DihedralConvention::true_angle;
@@ -101,55 +58,20 @@ int run_stats(const StatsOptions& o) {
   if (!o.plot.empty() && (o.plot.size() < 5 || o.plot.compare(o.plot.size() - 4, 4, ".png") != 0))
     throw InputError("--plot: the file name must end in .png, got '" + o.plot + "'");
 
-  std::vector<geometry::Vec3<double>> points;
-  try {
-    points = io::read_points(o.file);
-  } catch (const io::PointFileError& e) {
-    throw InputError(e.what());
-  }
-  triangulation::PeriodicMesh mesh;
-  try {
-    mesh = triangulation::periodic_delaunay(points);
-  } catch (const triangulation::TriangulationError& e) {
-    throw InputError(o.file + ": " + e.what());
-  }
-  // Exact validation (issue 4, "--self-check"): the snapshot is Del S, proved exactly.
-  nlohmann::json validation = nullptr;
-  std::string validation_line;
-  if (o.self_check) {
-    const auto v = triangulation::is_delaunay_exact(mesh);
-    triangulation::RadiusEdgeCertificate rc;
-    if (o.rho0 > 0) rc = triangulation::certify_radius_edge(mesh, o.rho0);
-    validation = validation_json(v, o.rho0 > 0 ? &rc : nullptr, o.rho0);
-    if (!v.ok)
-      throw InputError(o.file + ": exact validation failed: not the periodic Delaunay triangulation: " +
-                       v.first_problem);
-    if (o.rho0 > 0 && !rc.violating.empty())
-      throw InputError(o.file + ": Ratio Property [" + fuzzy_text(o.rho0) + "] fails: " +
-                       std::to_string(rc.violating.size()) + " cells, max r/l = " +
-                       fuzzy_text(std::sqrt(rc.max_ratio2.get_d())) + " (exact (r/l)^2 = " + rc.max_ratio2.get_str() +
-                       ")");
-    validation_line = "exact validation: periodic Delaunay triangulation proved (" + std::to_string(v.facets) +
-                      " facets locally Delaunay, " + std::to_string(v.cospherical_facets) + " cospherical, " +
-                      std::to_string(v.filter_failures) + " decided by exact arithmetic; volumes sum to 1 exactly)";
-    if (o.rho0 > 0)
-      validation_line += "; Ratio Property [" + fuzzy_text(o.rho0) + "] holds exactly (max r/l = " +
-                         fuzzy_text(std::sqrt(rc.max_ratio2.get_d())) + ")";
-    validation_line += "\n";
-  }
   so.fuzzy_epsilon = o.fuzzy;
   so.keep_cells = !o.plot.empty() || !o.mesh_out.empty();
-  const quality::Statistics st = quality::compute_statistics(mesh, so);
+  const studies::StatsReport r = studies::stats_report({o.file, so, o.self_check, o.rho0});
+  const quality::Statistics& st = r.statistics;
 
   // Every output is built in memory first; files are written atomically only after all of
   // them succeeded, so a failure leaves no partial output.
   std::string text;
   if (o.json) {
     nlohmann::json j = quality::to_json(st, conv);
-    j["validation"] = validation;
+    j["validation"] = r.validation;
     text = j.dump(2) + "\n";
   } else {
-    text = quality::render_statistics(st, conv) + validation_line;
+    text = quality::render_statistics(st, conv) + r.validation_line;
   }
   std::string png, mesh_text;
   if (!o.plot.empty()) {
@@ -161,7 +83,7 @@ int run_stats(const StatsOptions& o) {
       throw InputError(std::string("--plot: ") + e.what());
     }
   }
-  if (!o.mesh_out.empty()) mesh_text = io::format_mesh(mesh, st.cells, mesh_format);
+  if (!o.mesh_out.empty()) mesh_text = io::format_mesh(r.mesh, st.cells, mesh_format);
   if (!o.plot.empty()) write_file_atomically(o.plot, png);
   if (!o.mesh_out.empty()) write_file_atomically(o.mesh_out, mesh_text);
   std::cout << text;
