@@ -2,21 +2,12 @@
 // `sliverkit points`: a seeded periodic point set S0, refined to Ratio Property [rho0],
 // triangulated (CGAL's periodic Delaunay triangulation) and certified exactly.
 #include "cli/command.hpp"
-#include "io/parse_number.hpp"
+#include "constants/parameters.hpp"
 #include "io/point_file.hpp"
-#include "pointsets/generators.hpp"
-#include "triangulation/periodic_triangulation.hpp"
-#include "triangulation/refine.hpp"
-#include "triangulation/validate.hpp"
+#include "studies/point_set_report.hpp"
 
-#include <nlohmann/json.hpp>
-
-#include <chrono>
-#include <cmath>
-#include <iomanip>
 #include <iostream>
 #include <memory>
-#include <sstream>
 
 namespace sliverkit::cli {
 namespace {
@@ -33,13 +24,9 @@ struct PointsOptions {
   bool self_check = false, json = false;
 };
 
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
 int run_points(const PointsOptions& o) {
   if (o.n < 4) throw InputError("--n must be at least 4");
-  if (o.rho0 != 0 && !(o.rho0 >= std::sqrt(6.0) / 4))
+  if (o.rho0 != 0 && !constants::rho0_in_range(o.rho0))
     throw InputError("--rho0 must be at least sqrt(6)/4 ~ 0.6124 (the regular tetrahedron's X/L)");
   if (!(o.jitter >= 0 && o.jitter < 0.5)) throw InputError("--jitter must lie in [0, 0.5)");
   if (o.out.empty()) throw InputError("--out FILE (.pts or .xyz) is required");
@@ -49,96 +36,21 @@ int run_points(const PointsOptions& o) {
   } catch (const io::PointFileError& e) {
     throw InputError(e.what());
   }
-  pointsets::GeneratorOptions g;
+  studies::PointSetStudy study;
   try {
-    g.generator = pointsets::parse_generator(o.generator);
+    study.generator.generator = pointsets::parse_generator(o.generator);
   } catch (const std::invalid_argument& e) {
     throw InputError(e.what());
   }
-  g.n = o.n;
-  g.seed = o.seed;
-  g.jitter = o.jitter;
-  nlohmann::json report;
-  report["generator"] = o.generator;
-  report["seed"] = o.seed;
-  report["n_initial_requested"] = o.n;
-  auto t0 = std::chrono::steady_clock::now();
-  std::vector<geometry::Vec3<double>> points = pointsets::generate_points(g);
-  report["n_initial"] = points.size();
-  report["time_generate_s"] = seconds_since(t0);
-
-  triangulation::PeriodicMesh mesh;
-  try {
-    if (o.rho0 > 0) {
-      t0 = std::chrono::steady_clock::now();
-      triangulation::RefinementOptions ro;
-      ro.rho0 = o.rho0;
-      ro.max_points = o.max_points;
-      ro.max_rounds = o.max_rounds;
-      const auto r = triangulation::refine_to_ratio(points, ro);
-      points = r.points;
-      report["refinement"] = {{"rho0", o.rho0},
-                              {"reached", r.reached},
-                              {"max_radius_edge", r.max_ratio},
-                              {"stop_reason", r.stop_reason},
-                              {"rounds", r.rounds.size()},
-                              {"inserted", points.size() - report["n_initial"].get<size_t>()},
-                              {"exact_threshold_decisions", r.exact_threshold_decisions},
-                              {"time_s", seconds_since(t0)}};
-      if (r.reached) report["refinement"]["max_radius_edge2_exact"] = r.max_ratio2.get_str();
-      for (const auto& rs : r.rounds)
-        report["refinement"]["per_round"].push_back({{"round", rs.round}, {"cells", rs.cells},
-                                                     {"violating", rs.violating}, {"max_ratio", rs.max_ratio},
-                                                     {"inserted", rs.inserted}, {"skipped", rs.skipped}});
-    }
-    t0 = std::chrono::steady_clock::now();
-    mesh = triangulation::periodic_delaunay(points);
-    report["time_triangulate_s"] = seconds_since(t0);
-  } catch (const triangulation::TriangulationError& e) {
-    throw InputError(e.what());
-  }
-  report["vertices"] = mesh.points.size();
-  report["tetrahedra"] = mesh.cells.size();
-  t0 = std::chrono::steady_clock::now();
-  const auto cert = triangulation::certify_radius_edge(mesh, o.rho0 > 0 ? o.rho0 : 1.0);
-  report["max_radius_edge"] = std::sqrt(cert.max_ratio2.get_d());
-  report["max_radius_edge2_exact"] = cert.max_ratio2.get_str();
-  if (o.rho0 > 0) report["ratio_property_holds"] = cert.violating.empty();
-  report["time_certify_ratio_s"] = seconds_since(t0);
-  if (o.self_check) {
-    t0 = std::chrono::steady_clock::now();
-    const auto v = triangulation::is_delaunay_exact(mesh);
-    report["validation"] = {{"delaunay_exact", v.ok},           {"facets", v.facets},
-                            {"non_regular_facets", v.non_regular_facets}, {"cospherical_facets", v.cospherical_facets},
-                            {"filter_failures", v.filter_failures},       {"volume_is_one", v.volume_is_one},
-                            {"problem", v.first_problem},                 {"time_s", seconds_since(t0)}};
-    if (!v.ok) throw InputError("exact validation failed: " + v.first_problem);
-  }
+  study.generator.n = o.n;
+  study.generator.seed = o.seed;
+  study.generator.jitter = o.jitter;
+  study.refinement = {o.rho0, o.max_points, o.max_rounds};
+  study.self_check = o.self_check;
+  auto [points, report] = studies::point_set_report(study);
   write_file_atomically(o.out, io::format_points(points, format));
   report["out"] = o.out;
-  if (o.json) {
-    std::cout << report.dump(2) << "\n";
-  } else {
-    std::ostringstream os;
-    os << std::setprecision(6);
-    os << "points: " << report["n_initial"].get<size_t>() << " " << o.generator << " points (seed " << o.seed << ")";
-    if (report.contains("refinement")) {
-      const auto& r = report["refinement"];
-      os << ", refined to rho0 = " << o.rho0 << ": " << (r["reached"].get<bool>() ? "reached" : "NOT reached")
-         << " after " << r["rounds"].get<size_t>() << " rounds, " << r["inserted"].get<size_t>()
-         << " circumcentres inserted";
-      if (!r["reached"].get<bool>()) os << " (" << r["stop_reason"].get<std::string>() << ")";
-    }
-    os << "\n  " << mesh.points.size() << " vertices, " << mesh.cells.size()
-       << " tetrahedra; max X/L = " << std::setprecision(17) << report["max_radius_edge"].get<double>()
-       << std::setprecision(6) << " (certified exactly; the exact (X/L)^2 is in --json)\n";
-    if (report.contains("validation"))
-      os << "  exact validation: Delaunay " << (report["validation"]["delaunay_exact"].get<bool>() ? "passed" : "FAILED")
-         << " (" << report["validation"]["facets"].get<size_t>() << " facets, "
-         << report["validation"]["filter_failures"].get<size_t>() << " decided by exact arithmetic)\n";
-    os << "  written: " << o.out << "\n";
-    std::cout << os.str();
-  }
+  std::cout << (o.json ? report.dump(2) + "\n" : studies::render_point_set_report(report));
   return o.rho0 > 0 && !report["refinement"]["reached"].get<bool>() ? 1 : 0;
 }
 
