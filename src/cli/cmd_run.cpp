@@ -8,8 +8,8 @@
 // built-in weighted sliver.
 #include "sliverkit_revision.h"
 #include "cli/command.hpp"
-#include "cli/tet_report.hpp"
 #include "studies/main_study.hpp"
+#include "studies/tet_report.hpp"
 
 #include <cstdio>
 #include <iostream>
@@ -19,6 +19,10 @@
 namespace sliverkit::cli {
 namespace {
 
+using geometry::Exact;
+using geometry::WeightedPoint;
+using studies::TetInput;
+using studies::render_tet_report;
 
 // ---------------------------------------------------------------- the worked example
 
