@@ -83,6 +83,15 @@ foreach(floor ${SLIVERKIT_FLOORS})
   endif()
   set(previous ${floor})
 endforeach()
+# MPI (optional): `sliverkit sigma0` shards its runs across ranks; <mpi.h> only in
+# src/studies/sigma0_mpi.cpp, so the studies floor links it.
+find_package(MPI COMPONENTS CXX)
+if(MPI_CXX_FOUND)
+  target_link_libraries(sliverkit_studies PUBLIC MPI::MPI_CXX)
+  set_source_files_properties(${CMAKE_SOURCE_DIR}/src/studies/sigma0_mpi.cpp PROPERTIES COMPILE_DEFINITIONS SLIVERKIT_HAVE_MPI=1)
+else()
+  message(STATUS "MPI not found: sliverkit sigma0 runs single-process (local jobs only); the MPI test is skipped")
+endif()
 # The whole library (every floor below the CLI), for the command, the tests and the benchmarks.
 add_library(sliverkit_core INTERFACE)
 target_link_libraries(sliverkit_core INTERFACE sliverkit_studies)
@@ -98,14 +107,6 @@ file(GLOB SLIVERKIT_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.
 add_executable(sliverkit ${SLIVERKIT_CLI_SOURCES})
 target_include_directories(sliverkit PRIVATE ${SLIVERKIT_FLOOR_ROOT}/cli)
 target_link_libraries(sliverkit PRIVATE sliverkit_core CLI11::CLI11)
-# MPI (optional): `sliverkit sigma0` shards its runs across ranks; <mpi.h> only in src/cli/sigma0_mpi.cpp.
-find_package(MPI COMPONENTS CXX)
-if(MPI_CXX_FOUND)
-  target_link_libraries(sliverkit PRIVATE MPI::MPI_CXX)
-  set_source_files_properties(${CMAKE_SOURCE_DIR}/src/cli/sigma0_mpi.cpp PROPERTIES COMPILE_DEFINITIONS SLIVERKIT_HAVE_MPI=1)
-else()
-  message(STATUS "MPI not found: sliverkit sigma0 runs single-process (local jobs only); the MPI test is skipped")
-endif()
 
 # ---- benchmarks (experiments/, never run by the tests) ----
 file(GLOB SLIVERKIT_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/experiments/bench_*.cpp)

@@ -26,7 +26,7 @@
 #include "sliverkit_revision.h"
 #include "cli/command.hpp"
 #include "cli/exude_pipeline.hpp"
-#include "cli/sigma0_mpi.hpp"
+#include "studies/sigma0_mpi.hpp"
 #include "constants/claim_constants.hpp"
 #include "constants/parameters.hpp"
 #include "exudation/exude.hpp"
@@ -900,7 +900,7 @@ Worker spawn_worker(const Plan& plan, std::vector<size_t> runs) {
 
 /// --jobs 0: the cores this process may run on; divided among the ranks of this node unless
 /// the launcher bound each rank to its own cores (Open MPI's mpirun binds to cores at -np 2).
-size_t default_jobs(const sigma0_mpi::Session& mpi) {
+size_t default_jobs(const studies::sigma0_mpi::Session& mpi) {
   cpu_set_t set;
   CPU_ZERO(&set);
   long usable = sched_getaffinity(0, sizeof set, &set) == 0 ? CPU_COUNT(&set) : 0;
@@ -917,7 +917,7 @@ bool killed_from_outside(const std::string& status) {
   return false;
 }
 
-int sweep(const Plan& plan, const sigma0_mpi::Session& mpi) {
+int sweep(const Plan& plan, const studies::sigma0_mpi::Session& mpi) {
   const auto& o = plan.o;
   const bool root = mpi.rank() == 0;
   const auto t_all = std::chrono::steady_clock::now();
@@ -1073,7 +1073,7 @@ int sweep(const Plan& plan, const sigma0_mpi::Session& mpi) {
 
 int run_sweep(const Sigma0Options& o) {
   const Plan plan = make_plan(o);  // bad input: exit 2 on every rank, before MPI starts
-  sigma0_mpi::Session mpi;
+  studies::sigma0_mpi::Session mpi;
   if (mpi.size() == 1) return sweep(plan, mpi);
   try {
     return sweep(plan, mpi);

@@ -2,9 +2,9 @@
 // The only translation unit that includes <mpi.h> (sigma0_mpi.hpp).  Built with MPI when
 // CMake found it (SLIVERKIT_HAVE_MPI, set for this file alone); otherwise the same interface
 // is one rank.
-#include "cli/sigma0_mpi.hpp"
+#include "studies/sigma0_mpi.hpp"
 
-#include "cli/command.hpp"
+#include "io/atomic_file.hpp"
 
 #ifdef SLIVERKIT_HAVE_MPI
 #define OMPI_SKIP_MPICXX 1   // the C API only
@@ -16,7 +16,7 @@
 #include <cstdlib>
 #include <vector>
 
-namespace sliverkit::cli::sigma0_mpi {
+namespace sliverkit::studies::sigma0_mpi {
 namespace {
 
 /// Variables set by Open MPI's mpirun (OMPI_COMM_WORLD_*), PMIx launchers (srun --mpi=pmix,
@@ -59,7 +59,7 @@ Session::Session() {
 #else
   for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"})
     if (const char* s = std::getenv(v); s && std::atoi(s) > 1)
-      throw InputError(std::string("sigma0: started by an MPI launcher (") + v + "=" + s +
+      throw io::InputError(std::string("sigma0: started by an MPI launcher (") + v + "=" + s +
                        ") but this sliverkit was built without MPI (install libopenmpi-dev and re-run cmake)");
 #endif
 }
@@ -133,4 +133,4 @@ void Session::abort(int code) const {
 #endif
 }
 
-}  // namespace sliverkit::cli::sigma0_mpi
+}  // namespace sliverkit::studies::sigma0_mpi

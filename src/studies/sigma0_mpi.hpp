@@ -7,7 +7,7 @@
 #pragma once
 #include <string>
 
-namespace sliverkit::cli::sigma0_mpi {
+namespace sliverkit::studies::sigma0_mpi {
 
 /// True when this sliverkit was built with MPI.
 bool compiled_in();
@@ -51,4 +51,4 @@ class Session {
   int rank_ = 0, size_ = 1, local_size_ = 1;
 };
 
-}  // namespace sliverkit::cli::sigma0_mpi
+}  // namespace sliverkit::studies::sigma0_mpi
