@@ -100,6 +100,7 @@ target_link_libraries(sliverkit_core INTERFACE sliverkit_studies)
 # the test oracles, experiments/bench_cgal_exude.cpp); linking CGAL costs nothing elsewhere.
 # The revision header: for the studies and the command that print it.
 target_include_directories(sliverkit_core INTERFACE ${SLIVERKIT_GENERATED_DIR})
+target_include_directories(sliverkit_studies PRIVATE ${SLIVERKIT_GENERATED_DIR})
 add_dependencies(sliverkit_geometry sliverkit_revision)
 
 # ---- the command (the top floor): every src/cli/cmd_*.cpp registers one subcommand ----
