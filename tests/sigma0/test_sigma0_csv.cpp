@@ -1,0 +1,111 @@
+// SPDX-License-Identifier: MIT
+// The CSV store of the sigma0 sweep (studies/sigma0_csv.hpp): rows round-trip byte for byte,
+// a malformed file is one InputError naming its line, and --resume keeps the rows of the same
+// sweep (not those killed from outside) and refuses another sweep's file.
+#include "io/atomic_file.hpp"
+#include "studies/sigma0_csv.hpp"
+#include "support/seed.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <random>
+#include <string>
+
+using namespace sliverkit::studies::sigma0;
+using sliverkit::io::InputError;
+
+namespace {
+
+Plan tiny_plan() {
+  Options o;
+  o.rho0 = "2";
+  o.omega0 = "0.45";
+  o.n = "80";
+  o.order = "random,worst-first";
+  o.seeds = 2;
+  return make_plan(o);
+}
+
+std::string error_of(const std::string& text) {
+  try {
+    parse_csv(text, "x.csv");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST_CASE("sigma0 csv: rows round-trip byte for byte", "[sigma0]") {
+  std::mt19937_64 rng(sliverkit::testing::test_seed("sigma0 csv round trip"));
+  const Plan plan = tiny_plan();
+  Csv c;
+  c.git_revision = "abc1234";
+  c.command = plan.command;
+  for (const auto& s : plan.runs) {
+    Row r = key_row(plan, s);
+    r["status"] = "ok";
+    r["vertices"] = std::to_string(100 + rng() % 900);
+    r["min_sigma_after"] = std::to_string(rng() % 1000) + "e-4";
+    r["seconds_run"] = "0.125";
+    c.rows.push_back(r);
+  }
+  c.rows.back()["status"] = sanitize("failed:a, b\nc");
+  CHECK(c.rows.back()["status"] == "failed:a; b;c");
+  const std::string text = format_csv(c);
+  CHECK(text.rfind("# git_revision abc1234\n# command sliverkit sigma0 --rho0 2 ", 0) == 0);
+  const Csv back = parse_csv(text, "x.csv");
+  CHECK(back.git_revision == c.git_revision);
+  CHECK(back.command == c.command);
+  REQUIRE(back.rows.size() == c.rows.size());
+  CHECK(format_csv(back) == text);
+  for (size_t i = 0; i < c.rows.size(); ++i) CHECK(csv_line(back.rows[i]) == csv_line(c.rows[i]));
+  CHECK(back.rows[0].at("rho0_achieved").empty());  // a missing cell is empty, not dropped
+  CHECK(num(back.rows[0], "seconds_run") == 0.125);
+  CHECK(std::isnan(num(back.rows[0], "rho0_achieved")));
+}
+
+TEST_CASE("sigma0 csv: a malformed file is one InputError naming the line", "[sigma0]") {
+  Csv c;
+  c.command = "sliverkit sigma0";
+  Row r = key_row(tiny_plan(), tiny_plan().runs[0]);
+  r["status"] = "ok";
+  c.rows = {r, r};
+  std::string text = format_csv(c);
+  text.insert(text.rfind('\n', text.size() - 2) + 1, "1,2,3\n");  // before the last row: line 5
+  const std::string e = error_of(text);
+  CHECK(e == "x.csv:5: 3 fields, the header has " + std::to_string(kColumns.size()));
+  CHECK(e.find('\n') == std::string::npos);
+  CHECK(error_of("# command x\nrho0_target,omega0\n") == "x.csv:2: the header lacks the column n");
+  CHECK(error_of("# command x\n\n") == "x.csv: no header line");
+  CHECK_THROWS_WITH(read_csv("/nonexistent/sigma0.csv"),
+                    "/nonexistent/sigma0.csv: cannot open (is it a sigma0 output directory?)");
+}
+
+TEST_CASE("sigma0 csv: --resume keeps the rows of the same sweep, not the killed ones", "[sigma0]") {
+  const Plan plan = tiny_plan();
+  Csv old;
+  old.command = plan.command;
+  for (size_t i : {3, 1, 2}) {
+    Row r = key_row(plan, plan.runs[i]);
+    r["status"] = i == 2 ? "failed:crashed with signal 9 in the exude pipeline" : "ok";
+    old.rows.push_back(r);
+  }
+  const auto kept = resumable_rows(old, plan, "o/sigma0.csv");
+  REQUIRE(kept.size() == 2);
+  CHECK(kept.count(1) == 1);
+  CHECK(kept.count(3) == 1);
+  CHECK(kept.at(3).at("seed") == "2");
+  CHECK(killed_from_outside("failed:crashed with signal 15 in the exude pipeline"));
+  CHECK_FALSE(killed_from_outside("failed:crashed with signal 11 in the exude pipeline"));
+
+  Csv other = old;
+  other.command += " --generator bcc";
+  CHECK_THROWS_WITH(resumable_rows(other, plan, "o/sigma0.csv"),
+                    Catch::Matchers::StartsWith("--resume: o/sigma0.csv was written by another sweep"));
+  Csv stray = old;
+  stray.rows[0]["seed"] = "99";
+  CHECK_THROWS_WITH(resumable_rows(stray, plan, "o/sigma0.csv"),
+                    "--resume: o/sigma0.csv has a row that is not a run of this sweep (rho0 2, omega0 0.45, n 80, seed 99)");
+}
