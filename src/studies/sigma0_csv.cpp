@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
@@ -25,6 +26,12 @@ std::string csv_line(const Row& r) {
     s += (i ? "," : "") + (it == r.end() ? std::string() : it->second);
   }
   return s + "\n";
+}
+
+std::string fmt(const char* format, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, format, v);
+  return buf;
 }
 
 std::string sanitize(std::string s) {

@@ -26,6 +26,11 @@ struct Csv {
 /// One row as a CSV line (kColumns' order, '\n' at the end).
 std::string csv_line(const Row& r);
 
+/// `v` in a printf format ("%.3f"), as a cell or a report's number.
+std::string fmt(const char* format, double v);
+/// `v` to 17 significant digits (the double exactly, for data that round-trips).
+inline std::string g17(double v) { return fmt("%.17g", v); }
+
 /// `s` with every ',', '\n' and '\r' replaced by ';' (a failure reason as one cell).
 std::string sanitize(std::string s);
 

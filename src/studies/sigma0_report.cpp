@@ -11,7 +11,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <map>
 #include <set>
@@ -27,12 +26,6 @@ constexpr int kBootstrapResamples = 10000;
 constexpr std::uint64_t kBootstrapSeed = 20240808;  // fixed: the report is a function of the CSV
 constexpr double kLevel = 0.95;
 
-std::string fmt(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
-std::string g17(double v) { return fmt("%.17g", v); }
 std::string g10(double v) { return fmt("%.10g", v); }
 
 struct CellKey {

@@ -21,11 +21,13 @@
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
-#include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <map>
 #include <set>
+#include <tuple>
+#include <utility>
 
 namespace sliverkit::studies::sigma0 {
 namespace {
@@ -33,12 +35,6 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-std::string fmt(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
-std::string g17(double v) { return fmt("%.17g", v); }
 /// Shape values (min sigma, min dihedral, max r/l) to 12 significant digits: the pipeline evaluates
 /// them in double on a snapshot whose periodic offsets depend on CGAL's address order, so
 /// the last 2-3 of 17 digits vary between identical runs (the extremes themselves are
@@ -58,11 +54,9 @@ void write_all(int fd, const std::string& s) {
   }
 }
 
-/// run_periodic in a forked child, its report (exude_report) sent back through a pipe, so a
-/// crash of one run (a signal) is recorded as a failed run instead of ending the sweep.  A
-/// failed exact validation is an error of the run, as for `sliverkit exude`.
-json run_isolated(const std::vector<geometry::Vec3<double>>& points, const PeriodicRunOptions& options,
-                  const json& input) {
+/// Forks a child that runs `child(fd)`, `fd` the write end of a pipe, and exits with its
+/// return value; returns the child's pid and the read end.
+std::pair<pid_t, int> fork_with_pipe(const std::function<int(int)>& child) {
   int fd[2];
   if (pipe(fd) != 0) throw std::runtime_error("pipe() failed");
   std::cout.flush();
@@ -71,6 +65,20 @@ json run_isolated(const std::vector<geometry::Vec3<double>>& points, const Perio
   if (pid < 0) throw std::runtime_error("fork() failed");
   if (pid == 0) {
     close(fd[0]);
+    const int code = child(fd[1]);
+    close(fd[1]);
+    _exit(code);
+  }
+  close(fd[1]);
+  return {pid, fd[0]};
+}
+
+/// run_periodic in a forked child, its report (exude_report) sent back through a pipe, so a
+/// crash of one run (a signal) is recorded as a failed run instead of ending the sweep.  A
+/// failed exact validation is an error of the run, as for `sliverkit exude`.
+json run_isolated(const std::vector<geometry::Vec3<double>>& points, const PeriodicRunOptions& options,
+                  const json& input) {
+  const auto [pid, from_child] = fork_with_pipe([&](int to_parent) {
     std::string out;
     int code = 0;
     try {
@@ -84,18 +92,16 @@ json run_isolated(const std::vector<geometry::Vec3<double>>& points, const Perio
       code = 3;
     }
     for (size_t off = 0; off < out.size();) {
-      const ssize_t w = write(fd[1], out.data() + off, out.size() - off);
+      const ssize_t w = write(to_parent, out.data() + off, out.size() - off);
       if (w <= 0) break;
       off += static_cast<size_t>(w);
     }
-    close(fd[1]);
-    _exit(code);
-  }
-  close(fd[1]);
+    return code;
+  });
   std::string text;
   char buf[65536];
-  for (ssize_t r; (r = read(fd[0], buf, sizeof buf)) > 0;) text.append(buf, static_cast<size_t>(r));
-  close(fd[0]);
+  for (ssize_t r; (r = read(from_child, buf, sizeof buf)) > 0;) text.append(buf, static_cast<size_t>(r));
+  close(from_child);
   int status = 0;
   waitpid(pid, &status, 0);
   if (WIFSIGNALED(status))
@@ -202,27 +208,15 @@ struct Worker {
 Worker spawn_worker(const Plan& plan, std::vector<size_t> runs) {
   Worker w;
   w.runs = std::move(runs);
-  int fd[2];
-  if (pipe(fd) != 0) throw std::runtime_error("pipe() failed");
-  std::cout.flush();
-  std::cerr.flush();
-  const pid_t pid = fork();
-  if (pid < 0) throw std::runtime_error("fork() failed");
-  if (pid == 0) {
-    close(fd[0]);
-    int code = 0;
+  std::tie(w.pid, w.fd) = fork_with_pipe([&](int to_supervisor) {
     try {
-      work(plan, w.runs, fd[1]);
+      work(plan, w.runs, to_supervisor);
     } catch (const std::exception& e) {
       std::cerr << "sliverkit sigma0: worker: " << e.what() << std::endl;
-      code = 4;
+      return 4;
     }
-    close(fd[1]);
-    _exit(code);
-  }
-  close(fd[1]);
-  w.fd = fd[0];
-  w.pid = pid;
+    return 0;
+  });
   return w;
 }
 

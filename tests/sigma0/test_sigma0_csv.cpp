@@ -4,6 +4,7 @@
 // sweep (not those killed from outside) and refuses another sweep's file.
 #include "io/atomic_file.hpp"
 #include "studies/sigma0_csv.hpp"
+#include "sigma0/sweep_options.hpp"
 #include "support/seed.hpp"
 
 #include <catch2/catch.hpp>
@@ -16,24 +17,7 @@ using sliverkit::io::InputError;
 
 namespace {
 
-Plan tiny_plan() {
-  Options o;
-  o.rho0 = "2";
-  o.omega0 = "0.45";
-  o.n = "80";
-  o.order = "random,worst-first";
-  o.seeds = 2;
-  return make_plan(o);
-}
-
-std::string error_of(const std::string& text) {
-  try {
-    parse_csv(text, "x.csv");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+Plan tiny_plan() { return make_plan(sliverkit::testing::sweep_options("2", "0.45", "80", "random,worst-first", 2)); }
 
 }  // namespace
 
@@ -74,11 +58,10 @@ TEST_CASE("sigma0 csv: a malformed file is one InputError naming the line", "[si
   c.rows = {r, r};
   std::string text = format_csv(c);
   text.insert(text.rfind('\n', text.size() - 2) + 1, "1,2,3\n");  // before the last row: line 5
-  const std::string e = error_of(text);
-  CHECK(e == "x.csv:5: 3 fields, the header has " + std::to_string(kColumns.size()));
-  CHECK(e.find('\n') == std::string::npos);
-  CHECK(error_of("# command x\nrho0_target,omega0\n") == "x.csv:2: the header lacks the column n");
-  CHECK(error_of("# command x\n\n") == "x.csv: no header line");
+  CHECK_THROWS_AS(parse_csv(text, "x.csv"), InputError);
+  CHECK_THROWS_WITH(parse_csv(text, "x.csv"), "x.csv:5: 3 fields, the header has " + std::to_string(kColumns.size()));
+  CHECK_THROWS_WITH(parse_csv("# command x\nrho0_target,omega0\n", "x.csv"), "x.csv:2: the header lacks the column n");
+  CHECK_THROWS_WITH(parse_csv("# command x\n\n", "x.csv"), "x.csv: no header line");
   CHECK_THROWS_WITH(read_csv("/nonexistent/sigma0.csv"),
                     "/nonexistent/sigma0.csv: cannot open (is it a sigma0 output directory?)");
 }

@@ -5,6 +5,7 @@
 // sweep is one InputError naming the option.
 #include "io/atomic_file.hpp"
 #include "studies/sigma0_plan.hpp"
+#include "sigma0/sweep_options.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -13,6 +14,7 @@
 
 using namespace sliverkit::studies::sigma0;
 using sliverkit::io::InputError;
+using sliverkit::testing::sweep_options;
 
 namespace {
 
@@ -27,13 +29,7 @@ std::vector<std::string> keys(const Plan& p) {
 }  // namespace
 
 TEST_CASE("sigma0 plan: the grid expands into the runs in the canonical order", "[sigma0]") {
-  Options o;
-  o.rho0 = "2,1.5";
-  o.omega0 = "0.45,0.1";
-  o.n = "80";
-  o.order = "random,worst-first";
-  o.criterion = "sigma";
-  o.seeds = 2;
+  Options o = sweep_options("2,1.5", "0.45,0.1", "80", "random,worst-first", 2);
   o.seed_base = 7;
   const Plan p = make_plan(o);
   const std::vector<std::string> expected = {
@@ -52,12 +48,7 @@ TEST_CASE("sigma0 plan: the grid expands into the runs in the canonical order", 
 }
 
 TEST_CASE("sigma0 plan: the cross product of rho0 and n, or the zip with --pair-n-rho0", "[sigma0]") {
-  Options o;
-  o.rho0 = "1,2";
-  o.omega0 = "0.3";
-  o.n = "50,100";
-  o.order = "random";
-  o.seeds = 1;
+  Options o = sweep_options("1,2", "0.3", "50,100", "random", 1);
   const Plan cross = make_plan(o);
   REQUIRE(cross.runs.size() == 4);
   CHECK(cross.runs[1].rho0 == "1");
@@ -75,33 +66,18 @@ TEST_CASE("sigma0 plan: the cross product of rho0 and n, or the zip with --pair-
 }
 
 TEST_CASE("sigma0 plan: a malformed sweep is one InputError naming the option", "[sigma0]") {
-  const auto error_of = [](Options o) -> std::string {
-    try {
-      make_plan(o);
-    } catch (const InputError& e) {
-      return e.what();
-    }
-    return "";
-  };
-  Options o;
-  o.omega0 = "0.2,,0.3";
-  CHECK(error_of(o) == "--omega0: empty item in the list '0.2,,0.3'");
-  o = Options{};
-  o.n = "3";
-  CHECK(error_of(o) == "--n must be at least 4: 3");
-  o.n = "abc";
-  CHECK(error_of(o) == "--n: not a positive integer: 'abc'");
-  o = Options{};
-  o.seeds = 0;
-  CHECK(error_of(o) == "--seeds must lie in [1, 1000]");
-  o = Options{};
+  CHECK_THROWS_WITH(make_plan(sweep_options("2", "0.2,,0.3", "80", "random", 1)),
+                    "--omega0: empty item in the list '0.2,,0.3'");
+  CHECK_THROWS_WITH(make_plan(sweep_options("2", "0.3", "3", "random", 1)), "--n must be at least 4: 3");
+  CHECK_THROWS_WITH(make_plan(sweep_options("2", "0.3", "abc", "random", 1)), "--n: not a positive integer: 'abc'");
+  CHECK_THROWS_WITH(make_plan(sweep_options("2", "0.3", "80", "random", 0)), "--seeds must lie in [1, 1000]");
+  Options o = sweep_options("1,2", "0.3", "50", "random", 1);
   o.jobs = 5000;
-  CHECK(error_of(o).rfind("--jobs must lie in [0, 1024]", 0) == 0);
-  o = Options{};
-  o.rho0 = "1,2";
-  o.n = "50";
+  CHECK_THROWS_WITH(make_plan(o), Catch::Matchers::StartsWith("--jobs must lie in [0, 1024]"));
+  o.jobs = 0;
   o.pair_n_rho0 = true;
-  CHECK(error_of(o) == "--pair-n-rho0: --n needs as many values as --rho0 (2)");
+  CHECK_THROWS_WITH(make_plan(o), "--pair-n-rho0: --n needs as many values as --rho0 (2)");
+  CHECK_THROWS_AS(make_plan(o), InputError);
   CHECK_THROWS_AS(parse_double("1.5x", "--rho0"), InputError);
   CHECK_THROWS_AS(parse_double("nan", "--rho0"), InputError);
   CHECK(parse_double("1.5", "--rho0") == 1.5);
