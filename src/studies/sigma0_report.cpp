@@ -80,11 +80,7 @@ struct Sweep {
 };
 
 void cells_section(Sweep& w, const Csv& csv) {
-  const auto& ok = w.ok;
-  const auto& failed = w.failed;
-  json& S = w.S;
-  std::ostringstream& md = w.md;
-  auto& cell_json = w.cell_json;
+  auto& [ok, failed, rho0s, omegas, ns, gens, orders, crits, cell_json, S, md] = w;
   // 1. Per cell: the median and a 95% bootstrap interval of the empirical sigma0 over seeds.
   std::map<CellKey, std::vector<const Row*>> cells;
   for (const auto& r : ok)
@@ -145,12 +141,7 @@ void cells_section(Sweep& w, const Csv& csv) {
 }
 
 void orderings_section(Sweep& w) {
-  const auto& ok = w.ok;
-  const auto& gens = w.gens;
-  const auto& orders = w.orders;
-  const auto& crits = w.crits;
-  json& S = w.S;
-  std::ostringstream& md = w.md;
+  auto& [ok, failed, rho0s, omegas, ns, gens, orders, crits, cell_json, S, md] = w;
   // 2. Orderings, paired by seed: d = sigma0(order) - sigma0(baseline), baseline "random"
   //    if present, else the first order; per cell and pooled per criterion.
   S["orderings"] = json::array();
@@ -230,11 +221,7 @@ void orderings_section(Sweep& w) {
 }
 
 void trend_section(Sweep& w) {
-  const auto& ok = w.ok;
-  const auto& ns = w.ns;
-  json& S = w.S;
-  std::ostringstream& md = w.md;
-  const auto& cell_json = w.cell_json;
+  auto& [ok, failed, rho0s, omegas, ns, gens, orders, crits, cell_json, S, md] = w;
   // 3. The trend with n: does the empirical sigma0 stay put as n grows (the theorem's
   //    sigma0 does not depend on n)?  Kendall's tau of sigma0 against log10(vertices).
   S["trends"] = json::array();
@@ -276,11 +263,7 @@ void trend_section(Sweep& w) {
 }
 
 void theory_section(Sweep& w) {
-  const auto& ok = w.ok;
-  const auto& rho0s = w.rho0s;
-  const auto& omegas = w.omegas;
-  json& S = w.S;
-  std::ostringstream& md = w.md;
+  auto& [ok, failed, rho0s, omegas, ns, gens, orders, crits, cell_json, S, md] = w;
   // 4. The gap to the Sliver Theorem's sigma0 (paper-constants), in orders of magnitude:
   //    the theorem gives sigma0 = 10^(-10^L); the empirical sigma0 is 10^(-e) with e ~ 1.3,
   //    so the gap is 10^L - e orders of magnitude, i.e. 10^L to the digits shown.
@@ -313,15 +296,7 @@ void theory_section(Sweep& w) {
 }
 
 void figures_section(Sweep& w, Report& rep) {
-  const auto& ok = w.ok;
-  const auto& rho0s = w.rho0s;
-  const auto& omegas = w.omegas;
-  const auto& ns = w.ns;
-  const auto& gens = w.gens;
-  const auto& orders = w.orders;
-  const auto& crits = w.crits;
-  std::ostringstream& md = w.md;
-  const auto& cell_json = w.cell_json;
+  auto& [ok, failed, rho0s, omegas, ns, gens, orders, crits, cell_json, S, md] = w;
   // 5. Figures.
   md << "## Figures\n\n";
   if (!io::have_gnuplot()) {
