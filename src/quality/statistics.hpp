@@ -47,6 +47,12 @@ using geometry::TetraQuality;
 using geometry::tetra_quality;
 using geometry::Vec3;
 using geometry::Sign;
+using geometry::sign_of;
+using geometry::Outcome;
+using geometry::Status;
+using geometry::kEdges;
+using geometry::compare_angles;
+using geometry::squared_distance;
 
 using geometry::Exact;
 
