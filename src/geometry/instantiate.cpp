@@ -2,6 +2,7 @@
 // Explicit instantiation of the geometry core for the three number types the kit uses,
 // so a template error in any of them is caught when the library builds.
 #include "geometry/apex.hpp"
+#include "geometry/critical_weight.hpp"
 #include "geometry/existence_interval.hpp"
 #include "geometry/tetrahedron_evaluation.hpp"
 #include "geometry/tetra_quality.hpp"
@@ -16,7 +17,8 @@ namespace sliverkit::geometry {
   template Outcome<ApexFrame<FT>> apex_frame(const Vec3<FT>&, const WeightedPoint<FT>&,        \
                                              const WeightedPoint<FT>&, const WeightedPoint<FT>&); \
   template Outcome<FT> height_times_distance(const WeightedPoint<FT>&, const WeightedPoint<FT>&, \
-                                             const WeightedPoint<FT>&, const WeightedPoint<FT>&);
+                                             const WeightedPoint<FT>&, const WeightedPoint<FT>&); \
+  template Outcome<FT> critical_weight(const Vec3<FT>&, const std::array<WeightedPoint<FT>, 4>&);
 
 SLIVERKIT_INSTANTIATE(Exact)
 SLIVERKIT_INSTANTIATE(double)

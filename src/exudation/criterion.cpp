@@ -1,0 +1,113 @@
+// SPDX-License-Identifier: MIT
+#include "exudation/criterion.hpp"
+
+#include "geometry/tetra_quality.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace sliverkit::exudation {
+
+using geometry::Sign;
+using geometry::sign_of;
+using geometry::Vec3;
+
+Criterion parse_criterion(const std::string& s) {
+  if (s == "sigma") return Criterion::sigma;
+  if (s == "zeta") return Criterion::zeta;
+  if (s == "sine") return Criterion::sine;
+  throw std::invalid_argument("unknown criterion '" + s + "' (sigma, zeta, sine)");
+}
+
+const char* to_string(Criterion c) {
+  switch (c) {
+    case Criterion::sigma: return "sigma";
+    case Criterion::zeta: return "zeta";
+    case Criterion::sine: return "sine";
+  }
+  return "?";
+}
+
+template <class FT>
+FT criterion_score(const std::array<Vec3<FT>, 4>& v, Criterion criterion, bool* flat) {
+  const FT d = geometry::det3(v[1] - v[0], v[2] - v[0], v[3] - v[0]);
+  if (sign_of(d) != Sign::positive) {
+    *flat = true;
+    return FT(-2);  // below every real score
+  }
+  if (criterion == Criterion::sigma) {
+    FT l2 = squared_distance(v[0], v[1]);
+    for (const auto& e : geometry::kEdges) {
+      const FT x = squared_distance(v[e[0]], v[e[1]]);
+      if (x < l2) l2 = x;
+    }
+    return FT(d * d / FT(FT(36) * l2 * l2 * l2));
+  }
+  const auto q = geometry::tetra_quality(v);
+  if (!q) {
+    *flat = true;
+    return FT(-2);
+  }
+  if (criterion == Criterion::zeta)
+    return FT(-q->min_dihedral(geometry::DihedralConvention::true_angle).cos2_signed());
+  return q->min_dihedral(geometry::DihedralConvention::folded).sin2;
+}
+template double criterion_score(const std::array<Vec3<double>, 4>&, Criterion, bool*);
+template Exact criterion_score(const std::array<Vec3<Exact>, 4>&, Criterion, bool*);
+
+FastInterval criterion_score_enclosure(const std::array<Vec3<FastInterval>, 4>& v, Criterion criterion) {
+  const FastInterval whole(-HUGE_VAL, HUGE_VAL);
+  const FastInterval d = geometry::det3(v[1] - v[0], v[2] - v[0], v[3] - v[0]);
+  if (!(d.inf() > 0)) return whole;
+  double lo = HUGE_VAL, hi = HUGE_VAL;
+  if (criterion == Criterion::sigma) {
+    for (const auto& e : geometry::kEdges) {
+      const FastInterval x = squared_distance(v[e[0]], v[e[1]]);
+      lo = std::min(lo, x.inf());
+      hi = std::min(hi, x.sup());
+    }
+    if (!(lo > 0)) return whole;
+    const FastInterval l2(lo, hi);
+    return d * d / (FastInterval(36) * l2 * l2 * l2);
+  }
+  for (const auto& k : geometry::kEdges) {
+    const Vec3<FastInterval> ab = v[k[1]] - v[k[0]];
+    const Vec3<FastInterval> n1 = cross(ab, v[k[2]] - v[k[0]]), n2 = cross(ab, v[k[3]] - v[k[0]]);
+    const FastInterval q = squared_norm(n1) * squared_norm(n2);
+    if (!(q.inf() > 0)) return whole;
+    FastInterval x;
+    if (criterion == Criterion::sine) {
+      x = d * d * squared_norm(ab) / q;
+    } else {
+      const FastInterval c = dot(n1, n2);
+      const FastInterval c2 = c * c / q;
+      x = c.inf() > 0 ? -c2 : (c.sup() < 0 ? c2 : FastInterval(-c2.sup(), c2.sup()));
+    }
+    lo = std::min(lo, x.inf());
+    hi = std::min(hi, x.sup());
+  }
+  return FastInterval(lo, hi);
+}
+
+Certified certified_score(const PeriodicMesh& m, const std::array<Ref, 4>& cell, Criterion criterion) {
+  std::array<Vec3<FastInterval>, 4> vi;
+  for (int i = 0; i < 4; ++i) vi[i] = position<FastInterval>(m, cell[i]);
+  const FastInterval si = criterion_score_enclosure(vi, criterion);
+  const PeriodicMesh* mp = &m;
+  return Certified(geometry::Interval(si.inf(), si.sup()), [mp, cell, criterion] {
+    std::array<Vec3<Exact>, 4> v;
+    for (int i = 0; i < 4; ++i) v[i] = position<Exact>(*mp, cell[i]);
+    bool flat = false;
+    return criterion_score(v, criterion, &flat);
+  });
+}
+
+double cell_score(const Mesh& mesh, int cell, Criterion criterion) {
+  std::array<Vec3<double>, 4> v;
+  for (int i = 0; i < 4; ++i) v[i] = position<double>(mesh.data(), mesh.ref(cell, i, {0, 0, 0}));
+  bool flat = false;
+  return criterion_score(v, criterion, &flat);
+}
+
+}  // namespace sliverkit::exudation
