@@ -13,6 +13,8 @@ using geometry::Sign;
 using geometry::sign_of;
 using geometry::Vec3;
 
+constexpr double kPi = 3.14159265358979323846;
+
 Criterion parse_criterion(const std::string& s) {
   if (s == "sigma") return Criterion::sigma;
   if (s == "zeta") return Criterion::zeta;
@@ -108,6 +110,46 @@ double cell_score(const Mesh& mesh, int cell, Criterion criterion) {
   for (int i = 0; i < 4; ++i) v[i] = position<double>(mesh.data(), mesh.ref(cell, i, {0, 0, 0}));
   bool flat = false;
   return criterion_score(v, criterion, &flat);
+}
+
+double criterion_quality(const geometry::TetraQuality<double>& q, Criterion criterion) {
+  return criterion == Criterion::sigma  ? q.sigma.to_double()
+         : criterion == Criterion::zeta ? q.min_dihedral_degrees(geometry::DihedralConvention::true_angle)
+                                        : q.min_dihedral_degrees(geometry::DihedralConvention::folded);
+}
+
+double display_quality(const Exact& score, Criterion c) {
+  if (score < -1) return 0;
+  const double s = score.get_d();
+  switch (c) {
+    case Criterion::sigma:
+      return std::sqrt(std::max(0.0, s));
+    case Criterion::zeta: {
+      const double cos = (s > 0 ? -1.0 : 1.0) * std::sqrt(std::min(1.0, std::fabs(s)));
+      return std::acos(cos) * 180 / kPi;
+    }
+    case Criterion::sine:
+      return std::asin(std::sqrt(std::clamp(s, 0.0, 1.0))) * 180 / kPi;
+  }
+  return 0;
+}
+
+const char* quality_name(Criterion c) {
+  switch (c) {
+    case Criterion::sigma: return "sigma = V/L^3";
+    case Criterion::zeta: return "min dihedral angle, true (deg)";
+    case Criterion::sine: return "min dihedral angle, folded (deg)";
+  }
+  return "";
+}
+
+const char* score_name(Criterion c) {
+  switch (c) {
+    case Criterion::sigma: return "sigma^2";
+    case Criterion::zeta: return "-cos(theta)|cos(theta)|";
+    case Criterion::sine: return "sin^2(theta)";
+  }
+  return "";
 }
 
 }  // namespace sliverkit::exudation

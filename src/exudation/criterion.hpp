@@ -8,6 +8,7 @@
 #pragma once
 #include "exudation/certified.hpp"
 #include "exudation/frame.hpp"
+#include "geometry/tetra_quality.hpp"
 
 #include <array>
 #include <string>
@@ -40,5 +41,21 @@ Certified certified_score(const PeriodicMesh& m, const std::array<Ref, 4>& cell,
 
 /// The criterion's score of a live cell of the mesh, in double (for schedules).
 double cell_score(const Mesh& mesh, int cell, Criterion criterion);
+
+/// The quality the criterion orders, in double, from a tetrahedron's measures (the
+/// worst-first schedule): sigma, or the minimum dihedral angle in degrees (true for zeta,
+/// folded for sine).
+double criterion_quality(const geometry::TetraQuality<double>& q, Criterion criterion);
+
+/// The criterion's score as the quality it orders, for display: sigma for sigma (score
+/// sigma^2); the minimum true dihedral angle in degrees for zeta (score
+/// -cos(theta)|cos(theta)|); the minimum folded angle in degrees for sine (score sin^2).
+/// Flat cone cells score -2: shown as 0.
+double display_quality(const Exact& score, Criterion criterion);
+
+/// The name of the quality the criterion orders ("sigma = V/L^3", ...), and of its score
+/// ("sigma^2", ...).
+const char* quality_name(Criterion criterion);
+const char* score_name(Criterion criterion);
 
 }  // namespace sliverkit::exudation

@@ -58,13 +58,8 @@ std::vector<int> schedule(const Mesh& mesh, Order order, std::uint64_t seed, Cri
     for (size_t c = 0; c < mesh.cell_slots(); ++c) {
       if (!mesh.alive(static_cast<int>(c))) continue;
       const auto t = m.tetrahedron(m.cells[c]);
-      auto q = geometry::tetra_quality(t);
-      double score = -1;
-      if (q) {
-        score = criterion == Criterion::sigma ? q->sigma.to_double()
-                : criterion == Criterion::zeta ? q->min_dihedral_degrees(geometry::DihedralConvention::true_angle)
-                                               : q->min_dihedral_degrees(geometry::DihedralConvention::folded);
-      }
+      const auto q = geometry::tetra_quality(t);
+      const double score = q ? criterion_quality(*q, criterion) : -1;
       for (int v : m.cells[c].vertex) worst[v] = std::min(worst[v], score);
     }
     std::stable_sort(s.begin(), s.end(), [&](int a, int b) { return worst[a] < worst[b]; });
