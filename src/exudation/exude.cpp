@@ -76,6 +76,145 @@ std::string describe(const Mesh& mesh, int p) {
   return os.str();
 }
 
+/// Keeps a disagreement between the double and the exact path in the run's log (the first
+/// 100), with the configuration (p's exact position) and both answers.
+void log_mismatch(ExudeResult& r, const Mesh& mesh, int p, const char* kind, const std::string& detail) {
+  if (r.log.size() < 100) r.log.push_back({p, kind, describe(mesh, p) + ": " + detail});
+}
+
+/// The pumping decision for vertex p from its current weight; nothing is applied yet.
+struct Decision {
+  double current = 0, weight = 0;
+  int steps = 0;                    ///< cells absorbed before the chosen interval
+  std::vector<int> absorbed;        ///< those cells, in the sweep's order
+  std::optional<Certified> height;  ///< the chosen interval's height (exact, certified modes)
+  double height_double = 0;         ///< the double sweep's (none, cross)
+};
+
+/// The end of p's weight range W(p) = [0, omega0^2 N(p)^2] (theory paper, Section 7; the
+/// Weight Property), lowered on bounded domains to the cap of the protecting spheres
+/// (experimental paper, Section 3), never below 0.  Exact.
+Exact weight_limit(int p, const Exact& omega0_squared, const std::vector<Exact>& nn2, const ExudeOptions& o) {
+  Exact limit = omega0_squared * nn2[p];
+  if (o.weight_cap && (*o.weight_cap)[p] < limit) limit = sgn((*o.weight_cap)[p]) > 0 ? (*o.weight_cap)[p] : Exact(0);
+  return limit;
+}
+
+/// --check none: the double sweep alone decides (uncertified; the exact validation at the
+/// end of the run still runs).  The chosen weight must still be a double strictly inside the
+/// chosen interval and at most the limit, exactly; else p keeps its weight.
+Decision fast_decision(const Mesh& mesh, int p, const Exact& limit, const ExudeOptions& o,
+                       const std::vector<int>* watched, ExudeResult& r) {
+  Decision out;
+  out.current = out.weight = mesh.weight(p);
+  const auto fast = pump_vertex<double>(mesh, p, geometry::nearest_double(limit), o.criterion, false, watched);
+  r.flat_cone_cells_double += fast.flat_cone_cells;
+  const auto& chosen = fast.skyline[fast.best];
+  out.steps = chosen.steps;
+  if (fast.best > 0) {
+    const auto w = weight_inside(Exact(chosen.lo), Exact(chosen.hi));
+    if (w && Exact(*w) <= limit) out.weight = *w;
+    else out.steps = 0, ++r.no_double_inside;
+  }
+  out.absorbed = absorbed_cells(fast, out.steps);
+  out.height_double = chosen.height;
+  return out;
+}
+
+/// --check cross: every decision of the double sweep (`fast`) compared with the certified
+/// sweep's (`exact`, which decides), counted in r.counters and logged when they disagree.
+/// The decisions are those of the prestar sweep (theory paper, Section 7, "Searching the
+/// skyline"): which frontier cell is absorbed at each pop; that the popped keys never
+/// decrease (C only grows with the weight); which skyline interval is highest; and that the
+/// weight the double path would choose lies strictly inside the exact chosen interval and
+/// at most the limit, both checked in exact arithmetic.
+void cross_check_pump(const Mesh& mesh, int p, const PumpTrajectory<double>& fast,
+                      const PumpTrajectory<Certified>& exact, double current, const Exact& limit, ExudeResult& r) {
+  DecisionCounters& count = r.counters;
+  // Which cell is absorbed, in order (over the pops both made below the limit).
+  const size_t pops = std::max(fast.steps.size(), exact.steps.size());
+  for (size_t i = 0; i < pops; ++i) {
+    ++count.pops;
+    const bool fast_pops = i < fast.steps.size(), exact_pops = i < exact.steps.size();
+    if (fast_pops && exact_pops && fast.steps[i].cell == exact.steps[i].cell) continue;
+    ++count.pop_mismatches;
+    std::ostringstream os;
+    os << "pop " << i << ": double absorbs " << (fast_pops ? std::to_string(fast.steps[i].cell) : "none")
+       << ", exact absorbs " << (exact_pops ? std::to_string(exact.steps[i].cell) : "none");
+    if (exact_pops) os << " at critical weight " << exact.steps[i].key;
+    log_mismatch(r, mesh, p, "pop", os.str());
+  }
+  // Non-decreasing popped keys, on the double path (the exact one is counted by the caller).
+  count.invariant_checks += fast.steps.size();
+  count.invariant_violations += fast.invariant_violations;
+  if (fast.invariant_violations) log_mismatch(r, mesh, p, "invariant", "double popped a smaller key after a larger one");
+  // The skyline's highest interval (ties: the smallest weight), by the pops before it.
+  const auto& fast_chosen = fast.skyline[fast.best];
+  const auto& exact_chosen = exact.skyline[exact.best];
+  ++count.argmax;
+  if (fast_chosen.steps != exact_chosen.steps) {
+    ++count.argmax_mismatches;
+    std::ostringstream os;
+    os << "double chooses the interval after " << fast_chosen.steps << " pops, exact after " << exact_chosen.steps
+       << " (exact height " << exact_chosen.height << ")";
+    log_mismatch(r, mesh, p, "argmax", os.str());
+  }
+  // The double path's weight, checked exactly against the exact interval and limit.
+  const std::optional<double> fast_weight =
+      fast.best > 0 ? weight_inside(Exact(fast_chosen.lo), Exact(fast_chosen.hi)) : std::optional<double>(current);
+  ++count.inside;
+  const Exact& exact_lo = exact_chosen.lo.exact();
+  const Exact& exact_hi = exact_chosen.hi.exact();
+  // The first interval means "keep the current weight" (its width may be 0 when the
+  // limit is the current weight, e.g. a vertex on a protecting sphere).
+  const bool inside = fast_weight && (exact_chosen.steps == 0 ? *fast_weight == current
+                                                              : Exact(*fast_weight) > exact_lo && Exact(*fast_weight) < exact_hi);
+  if (!inside) {
+    ++count.inside_mismatches;
+    std::ostringstream os;
+    os << "double weight " << (fast_weight ? std::to_string(*fast_weight) : std::string("none"))
+       << " not inside the exact interval [" << exact_lo << ", " << exact_hi << ")";
+    log_mismatch(r, mesh, p, "inside", os.str());
+  }
+  ++count.limit;
+  if (fast_weight && Exact(*fast_weight) > limit) {
+    ++count.limit_mismatches;
+    log_mismatch(r, mesh, p, "limit", "double weight above the limit min(omega0^2 N(p)^2, cap) = " + limit.get_str());
+  }
+}
+
+/// --check exact and cross: the certified sweep decides (interval filter, exact rationals on
+/// demand: every comparison exact); in cross mode the double sweep runs too and
+/// cross_check_pump compares it (optionally corrupted, to show that the counters fire).
+Decision certified_decision(const Mesh& mesh, int p, const Exact& limit, const ExudeOptions& o,
+                            const std::vector<int>* watched, ExudeResult& r) {
+  Decision out;
+  out.current = out.weight = mesh.weight(p);
+  const auto exact = pump_vertex<Certified>(mesh, p, Certified(limit), o.criterion, false, watched);
+  r.counters.exact_invariant_violations += exact.invariant_violations;
+  const auto& chosen = exact.skyline[exact.best];
+  out.steps = chosen.steps;
+  if (exact.best > 0) {
+    const auto w = weight_inside(chosen.lo.exact(), chosen.hi.exact());
+    if (w) out.weight = *w;
+    else out.steps = 0, ++r.no_double_inside;
+  }
+  if (o.check == Check::cross) {
+    auto fast = pump_vertex<double>(mesh, p, geometry::nearest_double(limit), o.criterion, false, watched);
+    if (o.corrupt_fast_path_for_testing && !fast.steps.empty()) {
+      std::reverse(fast.steps.begin(), fast.steps.end());  // a wrong pop order
+      fast.best = static_cast<int>(fast.skyline.size()) - 1;
+    }
+    r.flat_cone_cells_double += fast.flat_cone_cells;
+    out.height_double = fast.skyline[fast.best].height;
+    cross_check_pump(mesh, p, fast, exact, out.current, limit, r);
+  }
+  if (Exact(out.weight) > limit) throw std::logic_error("exude: exact weight above the limit");
+  out.absorbed = absorbed_cells(exact, out.steps);
+  out.height = chosen.height;
+  return out;
+}
+
 }  // namespace
 
 ExudeResult exude(Mesh& mesh, const std::vector<Exact>& nn2, const ExudeOptions& o) {
@@ -85,113 +224,13 @@ ExudeResult exude(Mesh& mesh, const std::vector<Exact>& nn2, const ExudeOptions&
   ExudeResult r;
   const auto t0 = std::chrono::steady_clock::now();
   const Exact w0 = Exact(o.omega0) * Exact(o.omega0);
-  const auto log = [&](int p, const char* kind, const std::string& detail) {
-    if (r.log.size() < 100) r.log.push_back({p, kind, describe(mesh, p) + ": " + detail});
-  };
+  const auto log = [&](int p, const char* kind, const std::string& detail) { log_mismatch(r, mesh, p, kind, detail); };
   // The pumping decision for vertex p from its current weight (every floating-point decision
   // cross-checked in --check cross); nothing is applied yet.
-  struct Decision {
-    double current = 0, weight = 0;
-    int steps = 0;
-    std::vector<int> absorbed;
-    std::optional<Certified> height;  ///< the chosen interval's height (exact, certified modes)
-    double height_double = 0;         ///< the double sweep's (none, cross)
-  };
   const auto decide = [&](int p, const std::vector<int>* watched) -> Decision {
-    Exact t_max_exact = w0 * nn2[p];
-    if (o.weight_cap && (*o.weight_cap)[p] < t_max_exact)
-      t_max_exact = sgn((*o.weight_cap)[p]) > 0 ? (*o.weight_cap)[p] : Exact(0);
-    const double t_max_double = geometry::nearest_double(t_max_exact);
-    int steps = 0;
-    const double current = mesh.weight(p);
-    double weight = current;
-    Decision out;
-    if (o.check == Check::none) {
-      const auto d = pump_vertex<double>(mesh, p, t_max_double, o.criterion, false, watched);
-      r.flat_cone_cells_double += d.flat_cone_cells;
-      const auto& iv = d.skyline[d.best];
-      steps = iv.steps;
-      if (d.best > 0) {
-        const auto w = weight_inside(Exact(iv.lo), Exact(iv.hi));
-        if (w && Exact(*w) <= t_max_exact) weight = *w;
-        else steps = 0, ++r.no_double_inside;
-      }
-      out.absorbed = absorbed_cells(d, steps);
-      out.height_double = d.skyline[d.best].height;
-    } else {
-      // The exact sweep: certified numbers (interval filter, exact rationals on demand).
-      const auto e = pump_vertex<Certified>(mesh, p, Certified(t_max_exact), o.criterion, false, watched);
-      r.counters.exact_invariant_violations += e.invariant_violations;
-      const auto& iv = e.skyline[e.best];
-      steps = iv.steps;
-      if (e.best > 0) {
-        const auto w = weight_inside(iv.lo.exact(), iv.hi.exact());
-        if (w) weight = *w;
-        else steps = 0, ++r.no_double_inside;
-      }
-      if (o.check == Check::cross) {
-        auto d = pump_vertex<double>(mesh, p, t_max_double, o.criterion, false, watched);
-        if (o.corrupt_fast_path_for_testing && !d.steps.empty()) {
-          std::reverse(d.steps.begin(), d.steps.end());  // a wrong pop order
-          d.best = static_cast<int>(d.skyline.size()) - 1;
-        }
-        r.flat_cone_cells_double += d.flat_cone_cells;
-        out.height_double = d.skyline[d.best].height;
-        // Which cell is absorbed, in order (over the pops both made below t_max).
-        const size_t n = std::max(d.steps.size(), e.steps.size());
-        for (size_t i = 0; i < n; ++i) {
-          ++r.counters.pops;
-          const bool same = i < d.steps.size() && i < e.steps.size() && d.steps[i].cell == e.steps[i].cell;
-          if (!same) {
-            ++r.counters.pop_mismatches;
-            std::ostringstream os;
-            os << "pop " << i << ": double absorbs " << (i < d.steps.size() ? std::to_string(d.steps[i].cell) : "none")
-               << ", exact absorbs " << (i < e.steps.size() ? std::to_string(e.steps[i].cell) : "none");
-            if (i < e.steps.size()) os << " at critical weight " << e.steps[i].key;
-            log(p, "pop", os.str());
-          }
-        }
-        r.counters.invariant_checks += d.steps.size();
-        r.counters.invariant_violations += d.invariant_violations;
-        if (d.invariant_violations) log(p, "invariant", "double popped a smaller key after a larger one");
-        ++r.counters.argmax;
-        if (d.skyline[d.best].steps != iv.steps) {
-          ++r.counters.argmax_mismatches;
-          std::ostringstream os;
-          os << "double chooses the interval after " << d.skyline[d.best].steps << " pops, exact after " << iv.steps
-             << " (exact height " << iv.height << ")";
-          log(p, "argmax", os.str());
-        }
-        // The double path's weight, checked exactly against the exact interval and limit.
-        const auto& dv = d.skyline[d.best];
-        const auto wd = d.best > 0 ? weight_inside(Exact(dv.lo), Exact(dv.hi)) : std::optional<double>(current);
-        ++r.counters.inside;
-        const Exact& elo = iv.lo.exact();
-        const Exact& ehi = iv.hi.exact();
-        // The first interval means "keep the current weight" (its width may be 0 when the
-        // limit is the current weight, e.g. a vertex on a protecting sphere).
-        const bool inside = wd && (iv.steps == 0 ? *wd == current : Exact(*wd) > elo && Exact(*wd) < ehi);
-        if (!inside) {
-          ++r.counters.inside_mismatches;
-          std::ostringstream os;
-          os << "double weight " << (wd ? std::to_string(*wd) : std::string("none")) << " not inside the exact interval ["
-             << elo << ", " << ehi << ")";
-          log(p, "inside", os.str());
-        }
-        ++r.counters.limit;
-        if (wd && Exact(*wd) > t_max_exact) {
-          ++r.counters.limit_mismatches;
-          log(p, "limit", "double weight above the limit min(omega0^2 N(p)^2, cap) = " + t_max_exact.get_str());
-        }
-      }
-      if (Exact(weight) > t_max_exact) throw std::logic_error("exude: exact weight above the limit");
-      out.absorbed = absorbed_cells(e, steps);
-      out.height = iv.height;
-    }
-    out.current = current;
-    out.weight = weight;
-    out.steps = steps;
-    return out;
+    const Exact limit = weight_limit(p, w0, nn2, o);
+    return o.check == Check::none ? fast_decision(mesh, p, limit, o, watched, r)
+                                  : certified_decision(mesh, p, limit, o, watched, r);
   };
   // Applies a decision; returns the new star's cells if the weight changed, nothing otherwise.
   const auto apply = [&](int p, const Decision& d) -> std::vector<int> {
