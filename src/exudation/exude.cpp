@@ -223,6 +223,8 @@ ExudeResult exude(Mesh& mesh, const std::vector<Exact>& nn2, const ExudeOptions&
     if (mesh.weight(static_cast<int>(v)) != 0) throw std::invalid_argument("exude: all weights must start at 0");
   ExudeResult r;
   const auto t0 = std::chrono::steady_clock::now();
+  // Certified's counter runs per thread over every run in it: this run's count is its rise.
+  const size_t exact_evaluations_before = Certified::exact_evaluations();
   const Exact w0 = Exact(o.omega0) * Exact(o.omega0);
   const auto log = [&](int p, const char* kind, const std::string& detail) { log_mismatch(r, mesh, p, kind, detail); };
   // The pumping decision for vertex p from its current weight (every floating-point decision
@@ -236,7 +238,6 @@ ExudeResult exude(Mesh& mesh, const std::vector<Exact>& nn2, const ExudeOptions&
   const auto apply = [&](int p, const Decision& d) -> std::vector<int> {
     std::vector<int> new_cells;
     if (d.steps > 0 || d.weight != d.current) new_cells = apply_pump(mesh, p, d.absorbed, d.weight);
-    r.exact_evaluations = Certified::exact_evaluations();
     ++r.pumped;
     if (d.weight == d.current) return {};
     ++r.changed;
@@ -369,6 +370,7 @@ ExudeResult exude(Mesh& mesh, const std::vector<Exact>& nn2, const ExudeOptions&
       if (r.polish_improved == improved || !(now > worst) || r.polish_rounds >= 10) break;
     }
   }
+  r.exact_evaluations = Certified::exact_evaluations() - exact_evaluations_before;
   r.weights = mesh.data().weights;
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;

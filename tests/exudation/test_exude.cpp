@@ -178,3 +178,22 @@ TEST_CASE("polish with --check none stays exactly valid", "[exudation][polish]")
   require_valid_exudation(m, pts, del, r.weights);
   CHECK(exact_min_score(m, o.criterion) >= exact_min_score(plain, o.criterion));
 }
+
+TEST_CASE("two identical exude runs in one thread report the same exact-evaluation count", "[exudation][counters]") {
+  // The lattice forces exact evaluations (its decisions are degenerate, ties the interval
+  // filter cannot settle); ExudeResult must count one run's, not the thread's running total.
+  pointsets::GeneratorOptions g;
+  g.generator = pointsets::Generator::jittered;
+  g.n = 125;
+  g.jitter = 0;
+  const auto del = triangulation::periodic_delaunay(pointsets::generate_points(g));
+  const auto nn2 = triangulation::nearest_neighbour_distance2(del);
+  ExudeOptions o;
+  o.criterion = Criterion::zeta;
+  Mesh first(del), second(del);
+  const auto r1 = exude(first, nn2, o);
+  const auto r2 = exude(second, nn2, o);
+  REQUIRE(r1.weights == r2.weights);
+  CHECK(r1.exact_evaluations > 0);
+  CHECK(r2.exact_evaluations == r1.exact_evaluations);
+}
