@@ -19,45 +19,10 @@ using exudation::Criterion;
 using geometry::Exact;
 using io::InputError;
 
-constexpr double kPi = 3.14159265358979323846;
-
-/// The criterion's score (pump.hpp: larger = better) as the quality it orders, for display:
-/// sigma for sigma (score sigma^2); the minimum true dihedral angle in degrees for zeta (score
-/// -cos(theta)|cos(theta)|); the minimum folded angle in degrees for sine (score sin^2).
-/// Flat cone cells score -2: shown as 0.
-double display_quality(const Exact& score, Criterion c) {
-  if (score < -1) return 0;
-  const double s = score.get_d();
-  switch (c) {
-    case Criterion::sigma:
-      return std::sqrt(std::max(0.0, s));
-    case Criterion::zeta: {
-      const double cos = (s > 0 ? -1.0 : 1.0) * std::sqrt(std::min(1.0, std::fabs(s)));
-      return std::acos(cos) * 180 / kPi;
-    }
-    case Criterion::sine:
-      return std::asin(std::sqrt(std::clamp(s, 0.0, 1.0))) * 180 / kPi;
-  }
-  return 0;
-}
-
-const char* quality_name(Criterion c) {
-  switch (c) {
-    case Criterion::sigma: return "sigma = V/L^3";
-    case Criterion::zeta: return "min dihedral angle, true (deg)";
-    case Criterion::sine: return "min dihedral angle, folded (deg)";
-  }
-  return "";
-}
-
-const char* score_name(Criterion c) {
-  switch (c) {
-    case Criterion::sigma: return "sigma^2";
-    case Criterion::zeta: return "-cos(theta)|cos(theta)|";
-    case Criterion::sine: return "sin^2(theta)";
-  }
-  return "";
-}
+// The criterion's names and the quality its score orders: one home, exudation/criterion.hpp.
+using exudation::display_quality;
+using exudation::quality_name;
+using exudation::score_name;
 
 std::string g17(double x) { return io::format_double(x, "%.17g"); }
 std::string hexf(double x) { return io::format_double(x, "%a"); }
