@@ -3,7 +3,7 @@
 // pumping decision certified (--check cross), exact validation of the result, and
 // before/after statistics.
 #include "cli/command.hpp"
-#include "cli/exude_pipeline.hpp"
+#include "cli/options.hpp"
 #include "constants/parameters.hpp"
 #include "io/mesh_writer.hpp"
 #include "io/point_file.hpp"
@@ -18,6 +18,18 @@
 #include <sstream>
 
 namespace sliverkit::cli {
+namespace {
+
+struct ExudeCliOptions {
+  studies::PointSource source;  ///< --points FILE, or --n N --rho0 R --seed S --generator G
+  double omega0 = 0.45;
+  std::string criterion = "sigma", order = "random", check = "cross";
+  std::string weights_out, mesh_out, json_out;
+  bool json = false, quiet = false;
+  int passes = 1;  ///< 1: the papers' single pass; more: beyond the papers (re-pumping upward)
+  bool polish = false;       ///< beyond the papers: monotone ascent on the global minimum afterwards
+  size_t polish_cells = 100;  ///< how many of the worst cells each polish round starts from
+};
 
 exudation::ExudeOptions exude_options(const ExudeCliOptions& o) {
   exudation::ExudeOptions eo;
@@ -30,7 +42,7 @@ exudation::ExudeOptions exude_options(const ExudeCliOptions& o) {
   }
   constants::check_omega0(o.omega0, "--omega0");
   eo.omega0 = o.omega0;
-  eo.seed = o.seed;
+  eo.seed = o.source.seed;
   if (o.passes < 1 || o.passes > 1000) throw InputError("--passes must lie in [1, 1000]");
   eo.passes = o.passes;
   if (o.polish_cells < 1) throw InputError("--polish-cells must be at least 1");
@@ -42,17 +54,10 @@ exudation::ExudeOptions exude_options(const ExudeCliOptions& o) {
 nlohmann::json run_exudation(const ExudeCliOptions& o) {
   studies::PeriodicRunOptions po;
   po.exude = exude_options(o);
-  io::MeshFormat mesh_format{};
-  if (!o.mesh_out.empty()) {
-    try {
-      mesh_format = io::mesh_format_from_path(o.mesh_out);
-    } catch (const io::MeshFormatError& e) {
-      throw InputError(std::string("--mesh: ") + e.what());
-    }
-  }
-  if (o.points.empty()) constants::check_rho0(o.rho0, "--rho0");
+  const io::MeshFormat mesh_format = mesh_format_option(o.mesh_out);
+  if (o.source.file.empty()) constants::check_rho0(o.source.rho0, "--rho0");
   nlohmann::json input;
-  const auto pts = studies::load_points(studies::PointSource{o.points, o.n, o.rho0, o.seed, o.generator}, input);
+  const auto pts = studies::load_points(o.source, input);
   if (!o.quiet)
     po.exude.progress = [](size_t done, size_t total) {
       std::cerr << "\rexude: " << done << "/" << total << " vertices" << std::flush;
@@ -68,8 +73,6 @@ nlohmann::json run_exudation(const ExudeCliOptions& o) {
     throw InputError("exact validation of the exuded triangulation failed: " + run.validation.regular.first_problem);
   return r;
 }
-
-namespace {
 
 std::string render(const nlohmann::json& r) {
   std::ostringstream os;
@@ -103,11 +106,8 @@ CommandRegistrar reg{
     "exude", "sliver exudation on a periodic point set, every pumping decision certified",
     [](CLI::App& sub) -> std::function<int()> {
       auto o = std::make_shared<ExudeCliOptions>();
-      sub.add_option("--points", o->points, "point file (.pts or .xyz) in [0,1)^3");
-      sub.add_option("--n", o->n, "or: generate N points ...");
-      sub.add_option("--rho0", o->rho0, "... refined to Ratio Property [rho0]")->capture_default_str();
-      sub.add_option("--seed", o->seed, "seed (generation and the random order)")->capture_default_str();
-      sub.add_option("--generator", o->generator, "uniform | jittered | bcc")->capture_default_str();
+      add_point_source_options(sub, o->source, "... refined to Ratio Property [rho0]",
+                               "seed (generation and the random order)");
       sub.add_option("--omega0", o->omega0, "Weight Property parameter in (0, 1/2)")->capture_default_str();
       sub.add_option("--criterion", o->criterion, "sigma | zeta | sine")->capture_default_str();
       sub.add_option("--order", o->order, "input | random | worst-first")->capture_default_str();

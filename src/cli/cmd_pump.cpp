@@ -3,6 +3,7 @@
 // the skyline"), decided exactly, as a report (studies/pump_report.hpp); --plot draws the
 // skyline as the theory paper's Fig. 12.
 #include "cli/command.hpp"
+#include "cli/options.hpp"
 #include "constants/parameters.hpp"
 #include "io/skyline_plot.hpp"
 #include "studies/pump_report.hpp"
@@ -15,11 +16,7 @@ namespace {
 
 struct PumpOptions {
   long vertex = -1;
-  std::string points;
-  size_t n = 0;
-  double rho0 = 1.0;
-  std::uint64_t seed = 1;
-  std::string generator = "uniform";
+  studies::PointSource source;  ///< --points FILE, or --n N --rho0 R --seed S --generator G
   double omega0 = 0.45;
   std::string criterion = "sigma";
   std::string plot;
@@ -35,11 +32,11 @@ int run_pump(const PumpOptions& o) {
   }
   constants::check_omega0(o.omega0, "--omega0");
   if (o.vertex < 0) throw InputError("--vertex I is required (a vertex index, 0-based)");
-  if (!o.points.empty() && o.n != 0) throw InputError("give either --points FILE or --n N, not both");
+  if (!o.source.file.empty() && o.source.n != 0) throw InputError("give either --points FILE or --n N, not both");
   if (!o.plot.empty() && (o.plot.size() < 5 || o.plot.compare(o.plot.size() - 4, 4, ".png") != 0))
     throw InputError("--plot: the file name must end in .png, got '" + o.plot + "'");
   study.vertex = o.vertex;
-  study.points = studies::PointSource{o.points, o.n, o.rho0, o.seed, o.generator};
+  study.points = o.source;
   study.omega0 = o.omega0;
   const auto r = studies::pump_report(study);
   std::string png;
@@ -61,11 +58,8 @@ CommandRegistrar reg{
     [](CLI::App& sub) -> std::function<int()> {
       auto o = std::make_shared<PumpOptions>();
       sub.add_option("--vertex", o->vertex, "index of the vertex to pump (0-based)")->required();
-      sub.add_option("--points", o->points, "point file (.pts or .xyz) in [0,1)^3");
-      sub.add_option("--n", o->n, "or: generate N points ...");
-      sub.add_option("--rho0", o->rho0, "... refined to Ratio Property [rho0] (0: no refinement)")->capture_default_str();
-      sub.add_option("--seed", o->seed, "seed of the generator")->capture_default_str();
-      sub.add_option("--generator", o->generator, "uniform | jittered | bcc")->capture_default_str();
+      add_point_source_options(sub, o->source, "... refined to Ratio Property [rho0] (0: no refinement)",
+                               "seed of the generator");
       sub.add_option("--omega0", o->omega0, "Weight Property parameter in (0, 1/2)")->capture_default_str();
       sub.add_option("--criterion", o->criterion, "sigma | zeta | sine")->capture_default_str();
       sub.add_option("--plot", o->plot, "draw the skyline as a step plot (PNG, gnuplot)");

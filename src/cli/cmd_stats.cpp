@@ -5,6 +5,7 @@
 // paper's Fig. 3 (--plot) and the mesh with per-cell fields (--mesh).  A failed validation
 // is an error (one line, exit 2, no output).  The same file gives the same bytes.
 #include "cli/command.hpp"
+#include "cli/options.hpp"
 #include "io/format_number.hpp"
 #include "io/mesh_writer.hpp"
 #include "io/parse_number.hpp"
@@ -47,14 +48,7 @@ int run_stats(const StatsOptions& o) {
   else
     throw InputError("--convention must be 'true' or 'folded', got '" + o.convention + "'");
   // Check output names before the work, so a typo costs nothing.
-  io::MeshFormat mesh_format{};
-  if (!o.mesh_out.empty()) {
-    try {
-      mesh_format = io::mesh_format_from_path(o.mesh_out);
-    } catch (const io::MeshFormatError& e) {
-      throw InputError(std::string("--mesh: ") + e.what());
-    }
-  }
+  const io::MeshFormat mesh_format = mesh_format_option(o.mesh_out);
   if (!o.plot.empty() && (o.plot.size() < 5 || o.plot.compare(o.plot.size() - 4, 4, ".png") != 0))
     throw InputError("--plot: the file name must end in .png, got '" + o.plot + "'");
 
