@@ -351,24 +351,8 @@ Interval cos(const Interval& a) {
 
 Interval pow(const Interval& a, const Interval& b) {
   if (mpfr_sgn(a.lo()) <= 0) throw std::domain_error("interval pow: base may be <= 0");
-  const mpfr_prec_t p = pmax(a, b);
-  Interval r(p);
-  mpfr_t t;
-  mpfr_init2(t, p);
-  mpfr_srcptr as[2] = {a.lo(), a.hi()};
-  mpfr_srcptr bs[2] = {b.lo(), b.hi()};
-  mpfr_set_inf(r.lo_mut(), 1);
-  mpfr_set_inf(r.hi_mut(), -1);
-  for (auto x : as)
-    for (auto y : bs) {
-      mpfr_pow(t, x, y, MPFR_RNDD);
-      set_min(r.lo_mut(), t);
-      mpfr_pow(t, x, y, MPFR_RNDU);
-      set_max(r.hi_mut(), t);
-    }
-  mpfr_clear(t);
-  require_not_nan(r, "pow");
-  return r;
+  // x^y on x > 0 is monotone in each argument: its extremes are at the corners.
+  return corners(a, b, mpfr_pow, "pow");
 }
 
 Interval max(const Interval& a, const Interval& b) {
