@@ -3,7 +3,7 @@
 # Issue 10: reproduces Tables 1-5 of the experimental paper in one command.  Builds the data
 # sets (experiments/datasets.sh), runs `sliverkit mesh --boundary-aware` on each (B -> I -> R
 # -> X, and X+ beyond the paper, all validated exactly), and writes experiments/TABLES.md
-# (our tables beside the paper's, experiments/tables/paper.json) and the figures
+# (our tables beside the paper's, src/studies/tables_paper.json) and the figures
 # experiments/tables/NAME.png.  Per-run outputs (meshes, reports) go to BUILD/tables/.
 #
 #   experiments/tables.sh [BUILD] [--small] [--out FILE] [NAME...]
@@ -64,7 +64,7 @@ done
 wall=$(python3 -c "import sys; print(f'{float(sys.argv[2]) - float(sys.argv[1]):.1f}')" "$start" "$(date +%s.%N)")
 rev=$(git -C "$here" rev-parse --short HEAD 2>/dev/null || echo unknown)
 [ -z "$(git -C "$here" status --porcelain -- src experiments 2>/dev/null | grep -v 'experiments/TABLES.md\|experiments/tables/')" ] || rev="$rev (with local changes)"
-python3 "$here/experiments/tables.py" "$runs" "$here/experiments/tables/paper.json" "$suffix" \
+python3 "$here/experiments/tables.py" "$runs" "$here/src/studies/tables_paper.json" "$suffix" \
   "experiments/datasets.sh built the $# surfaces in $t_data s ($(grep -c '^file=' "$runs/datasets.log" || true) checked)." \
   "$wall" "$rev" >"$out_md.tmp"
 mv "$out_md.tmp" "$out_md"
