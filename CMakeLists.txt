@@ -48,14 +48,13 @@ add_custom_target(sliverkit_revision
 # "layers: upward_include" (tests/layers/) keeps this checked.  src/README.md draws the floors.
 set(SLIVERKIT_FLOORS geometry constants pointsets triangulation quality io exudation bounded claims studies cli)
 set(SLIVERKIT_FLOOR_ROOT ${CMAKE_BINARY_DIR}/floors)
+file(REMOVE_RECURSE ${SLIVERKIT_FLOOR_ROOT})  # laid anew: no stale link survives a reordering
 set(below "")
 foreach(floor ${SLIVERKIT_FLOORS})
   list(APPEND below ${floor})
   file(MAKE_DIRECTORY ${SLIVERKIT_FLOOR_ROOT}/${floor})
   foreach(f ${below})
-    if(NOT EXISTS ${SLIVERKIT_FLOOR_ROOT}/${floor}/${f})
-      file(CREATE_LINK ${CMAKE_SOURCE_DIR}/src/${f} ${SLIVERKIT_FLOOR_ROOT}/${floor}/${f} SYMBOLIC)
-    endif()
+    file(CREATE_LINK ${CMAKE_SOURCE_DIR}/src/${f} ${SLIVERKIT_FLOOR_ROOT}/${floor}/${f} SYMBOLIC)
   endforeach()
 endforeach()
 

@@ -22,6 +22,13 @@ def strip(x):
         return [strip(v) for v in x]
     return x
 raw = open(p, "rb").read()
+if p.endswith(".out"):  # stdout, then the "exit N" line the harness appended
+    body, _, tail = raw.rstrip(b"\n").rpartition(b"\n")
+    if tail.startswith(b"exit "):
+        try:
+            sys.stdout.write(json.dumps(strip(json.loads(body)), indent=1) + "\n" + tail.decode()); sys.exit(0)
+        except Exception:
+            pass
 if p.endswith(".json"):
     try:
         sys.stdout.write(json.dumps(strip(json.loads(raw)), indent=1)); sys.exit(0)
@@ -42,7 +49,7 @@ except UnicodeDecodeError:
     sys.stdout.buffer.write(raw); sys.exit(0)
 t = re.sub(r"[0-9]+(\.[0-9]+)?(e[-+]?[0-9]+)? ?s\b", "<t>s", t)
 t = re.sub(r"[0-9.]+x the Delaunay", "<r>x the Delaunay", t)
-t = re.sub(r"\b[0-9a-f]{7,40}(-dirty)?\b", "<rev>", t)
+t = re.sub(r"\b(?=[0-9a-f]*[a-f])(?=[0-9a-f]*[0-9])[0-9a-f]{7,40}(-dirty)?\b", "<rev>", t)  # hashes: a letter and a digit
 t = "\n".join("<timing line>" if re.search(r"seconds|_over_delaunay", l, re.I) else l for l in t.split("\n"))
 sys.stdout.write(t)
 PY

@@ -3,7 +3,7 @@
 // triangulation B (protected, protection.hpp), its conforming Delaunay triangulation I
 // (tetrahedra outside removed), the Delaunay refinement R by sink insertion, and sliver
 // exudation X with the paper's boundary limits -- on the same pumping engine as the periodic
-// case (exudation/pump.hpp: one pump_vertex; a boundary triangle is a wall, kWall).  Every
+// case (exudation/sweep.hpp: one pump_vertex; a boundary triangle is a wall, kWall).  Every
 // stage is validated exactly; statistics count tetrahedra next to the boundary (a vertex on
 // it) and interior ones apart, as in the paper's tables.
 #pragma once

@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <chrono>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -57,15 +58,14 @@ nlohmann::json run_exudation(const ExudeCliOptions& o) {
   const io::MeshFormat mesh_format = mesh_format_option(o.mesh_out);
   if (o.source.file.empty()) constants::check_rho0(o.source.rho0, "--rho0");
   nlohmann::json input;
+  const auto t_load = std::chrono::steady_clock::now();
   const auto pts = studies::load_points(o.source, input);
-  if (!o.quiet)
-    po.exude.progress = [](size_t done, size_t total) {
-      std::cerr << "\rexude: " << done << "/" << total << " vertices" << std::flush;
-      if (done == total) std::cerr << "\n";
-    };
+  const double seconds_load = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_load).count();
+  if (!o.quiet) po.exude.progress = studies::exude_progress_on_stderr();
   po.keep_cells_after = !o.mesh_out.empty();  // per-cell fields for --mesh
   const auto run = studies::run_periodic(pts, po);
-  const nlohmann::json r = studies::exude_report(run, input);
+  nlohmann::json r = studies::exude_report(run, input);
+  r["seconds_total"] = run.seconds_total + seconds_load;  // the whole command, points included
   if (!o.weights_out.empty()) write_file_atomically(o.weights_out, io::format_weights(run.exude.weights));
   if (!o.mesh_out.empty()) write_file_atomically(o.mesh_out, io::format_mesh(run.result, run.after.cells, mesh_format));
   if (!o.json_out.empty()) write_file_atomically(o.json_out, r.dump(2) + "\n");

@@ -111,17 +111,15 @@ MainStudy run_main_study(const MainStudyOptions& o) {
     po.exude.criterion = exudation::parse_criterion(s.criterion);
     po.exude.order = exudation::parse_order(s.order);
     po.exude.check = exudation::Check::cross;
-    if (!o.quiet)
-      po.exude.progress = [](size_t done, size_t total) {
-        std::cerr << "\rexude: " << done << "/" << total << " vertices" << std::flush;
-        if (done == total) std::cerr << "\n";
-      };
+    if (!o.quiet) po.exude.progress = exude_progress_on_stderr();
     po.keep_cells_before = i == 0;
     // Statistics on CGAL's rebuild from the final weights (which the validation proves equal
     // to the maintained triangulation), cells kept, for the distributions and the bins.
     po.keep_cells_after = true;
     po.statistics_on_rebuild = true;
-    MainStudyRun m{s.criterion, s.order, {}, {}};
+    MainStudyRun m;
+    m.criterion = s.criterion;
+    m.order = s.order;
     try {
       m.run = run_periodic(ref.points, po);
     } catch (const InputError& e) {
@@ -174,6 +172,7 @@ MainStudy run_main_study(const MainStudyOptions& o) {
                 {"seconds_run", r["seconds_total"]}};
     runs.push_back(run);
     m.report = run;
+    m.run.result = {};  // the exuded mesh is validated and measured: free it (peak memory)
     study.runs.push_back(std::move(m));
   }
   const quality::Statistics& before = study.before;

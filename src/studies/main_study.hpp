@@ -55,7 +55,9 @@ struct MainStudy {
 };
 
 /// Runs the study and writes its files under options.out_dir (atomically).  Throws
-/// io::InputError on bad parameters; a failed validation is in the result (all_valid()).
+/// constants::ParameterError on parameters out of range, io::InputError on other bad input
+/// and when a run's exact validation fails (regular, Weight Property: after that run's files
+/// are written, before report.md); a rebuild that differs is in the result (all_valid()).
 MainStudy run_main_study(const MainStudyOptions& options);
 
 }  // namespace sliverkit::studies

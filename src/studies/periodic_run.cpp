@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <iostream>
 
 namespace sliverkit::studies {
 namespace {
@@ -16,6 +17,13 @@ double since(std::chrono::steady_clock::time_point t0) {
 }
 
 }  // namespace
+
+std::function<void(size_t, size_t)> exude_progress_on_stderr() {
+  return [](size_t done, size_t total) {
+    std::cerr << "\rexude: " << done << "/" << total << " vertices" << std::flush;
+    if (done == total) std::cerr << "\n";
+  };
+}
 
 PeriodicRun run_periodic(const std::vector<geometry::Vec3<double>>& points, const PeriodicRunOptions& options) {
   PeriodicRun run;

@@ -15,6 +15,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -56,6 +57,9 @@ struct PeriodicRun {
   double seconds_delaunay = 0;
   double seconds_total = 0;
 };
+
+/// The exudation's progress as "\rexude: done/total vertices" on stderr (exude, run).
+std::function<void(size_t done, size_t total)> exude_progress_on_stderr();
 
 /// Runs the pipeline on `points` (in [0,1)^3).  Throws io::InputError when the points admit
 /// no periodic Delaunay triangulation; a failed validation is reported in the result, not

@@ -5,6 +5,7 @@
 // incremental insertion (refine.hpp).
 #include "triangulation/periodic_triangulation.hpp"
 
+#include "constants/parameters.hpp"
 #include "geometry/orthosphere.hpp"
 #include "geometry/tetra_quality.hpp"
 #include "triangulation/refine.hpp"
@@ -318,7 +319,7 @@ double ratio2_double(const std::array<Vec3<double>, 4>& v, Vec3<double>* centre,
 
 RefinementResult refine_to_ratio(const std::vector<Vec3<double>>& initial, const RefinementOptions& opt) {
   check_input(initial);
-  if (!(opt.rho0 >= std::sqrt(6.0) / 4))
+  if (!constants::rho0_in_range(opt.rho0))  // exactly, on the double (constants/parameters)
     throw TriangulationError("rho0 must be at least sqrt(6)/4 ~ 0.6124 (the regular tetrahedron's ratio)");
   RefinementResult res;
   res.points = initial;

@@ -19,7 +19,7 @@ TEST_CASE("weight_inside: the midpoint, the double next above lo, or none", "[ex
   const double x = 0.1;
   const double next = std::nextafter(x, 1.0);
   CHECK_FALSE(weight_inside(Exact(x), Exact(next)));  // adjacent doubles: nothing strictly between
-  // One double strictly inside, not at the midpoint's nearest double: lo just below x, hi just above next.
+  // An interval around x narrower than an ulp: its midpoint is x, the one double inside.
   const Exact lo = Exact(x) - Exact(std::ldexp(1.0, -80)), hi = Exact(x) + Exact(std::ldexp(1.0, -80));
   CHECK(weight_inside(lo, hi) == x);
   const Exact hi2 = Exact(next) + Exact(std::ldexp(1.0, -80));

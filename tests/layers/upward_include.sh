@@ -56,5 +56,9 @@ while IFS=: read -r file line inc; do
     echo "FAIL - upward include: ${file#$src/}:$line includes $to/ (floor $from is below $to)"; fail=1
   fi
 done < <(grep -rnE '^#include "[a-z_0-9]+/' "$src" --include='*.hpp' --include='*.cpp')
-[ $fail -eq 0 ] && echo "ok   - no upward include in src/"
+# An include by a relative path ("../studies/x.hpp") would reach src/ around the include roots.
+while IFS=: read -r file line inc; do
+  echo "FAIL - include by a relative path: ${file#$src/}:$line: $inc"; fail=1
+done < <(grep -rnE '^#include +"\.\.?/' "$src" --include='*.hpp' --include='*.cpp')
+[ $fail -eq 0 ] && echo "ok   - no upward include in src/, none by a relative path"
 exit $fail

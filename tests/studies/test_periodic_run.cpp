@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 // studies::run_periodic (the periodic pipeline in memory) and exude_report: the result is
 // validated exactly, the report says what the typed result holds, the statistics taken on
-// CGAL's rebuild equal those of the maintained mesh (same cells, exact extremes), and a
-// failed validation is reported, not hidden.
+// CGAL's rebuild equal those of the maintained mesh (same cells, exact extremes), and the
+// validation passes only when each of its parts holds.
 #include "studies/periodic_run.hpp"
 
 #include "pointsets/generators.hpp"
