@@ -50,6 +50,7 @@ except UnicodeDecodeError:
 t = re.sub(r"[0-9]+(\.[0-9]+)?(e[-+]?[0-9]+)? ?s\b", "<t>s", t)
 t = re.sub(r"[0-9.]+x the Delaunay", "<r>x the Delaunay", t)
 t = re.sub(r"\b(?=[0-9a-f]*[a-f])(?=[0-9a-f]*[0-9])[0-9a-f]{7,40}(-dirty)?\b", "<rev>", t)  # hashes: a letter and a digit
+t = re.sub(r"(?i)(revision:? `?)[0-9a-f]{7,40}(-dirty)?", r"\1<rev>", t)  # named revisions, all digits too
 t = "\n".join("<timing line>" if re.search(r"seconds|_over_delaunay", l, re.I) else l for l in t.split("\n"))
 sys.stdout.write(t)
 PY
