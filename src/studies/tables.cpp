@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <filesystem>
 #include <fstream>
 #include <map>
 #include <optional>
@@ -274,8 +273,7 @@ TablesRun run_data_set(const TablesDataSet& d, const TablesOptions& o) {
     json report = mesh_report(d.surface, po, r);
     const auto files = mesh_output_files(r, report, render_mesh_report(d.surface, r, report), true);
     const std::string dir = o.runs_dir + "/" + d.name;
-    std::filesystem::create_directories(dir);
-    std::filesystem::create_directories(o.figures_dir);
+    // write_file_atomically makes the directories (an unwritable one is bad input, exit 2)
     for (const auto& [file, bytes] : files) {
       io::write_file_atomically(dir + "/" + file, bytes);
       if (file == "slivers.png") io::write_file_atomically(o.figures_dir + "/" + d.name + ".png", bytes);
