@@ -8,6 +8,7 @@
 // built-in weighted sliver.
 #include "sliverkit_revision.h"
 #include "cli/command.hpp"
+#include "io/format_number.hpp"
 #include "studies/main_study.hpp"
 #include "studies/tet_report.hpp"
 
@@ -64,12 +65,6 @@ struct RunOptions {
   bool quick = false, worked_example = false;
 };
 
-std::string fmt(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
-
 int run_study(const studies::MainStudyOptions& o) {
   const studies::MainStudy study = studies::run_main_study(o);
   const auto& ref = study.refinement;
@@ -77,7 +72,7 @@ int run_study(const studies::MainStudyOptions& o) {
   std::cout << "sliverkit run: sliver exudation on a periodic point set (revision " << SLIVERKIT_GIT_REVISION << ")\n"
             << "  input: " << o.n << " uniform points (seed " << o.seed << ") refined to Ratio Property [" << o.rho0
             << "]: " << ref.points.size() << " vertices, " << study.before.tetrahedra << " tetrahedra, max r/l "
-            << fmt("%.6f", ref.max_ratio) << (ref.reached ? "" : " (NOT reached)") << "\n"
+            << io::format_double(ref.max_ratio, "%.6f") << (ref.reached ? "" : " (NOT reached)") << "\n"
             << "  exudation: omega0 " << o.omega0
             << ", every vertex once, --check cross (double proposes, exact decides, every decision compared)\n\n"
             << study.table.text() << "\n"
@@ -86,7 +81,7 @@ int run_study(const studies::MainStudyOptions& o) {
             << "  exact validation: regular, equals CGAL's rebuild, Weight Property [omega0] exactly\n\n"
             << "written: " << dir << "/report.md, " << dir << "/report.json";
   for (const auto& f : study.figures) std::cout << ", " << dir << "/" << f;
-  std::cout << "\ntotal " << fmt("%.1f", study.seconds_total) << " s\n";
+  std::cout << "\ntotal " << io::format_double(study.seconds_total, "%.1f") << " s\n";
   if (!study.all_valid()) throw InputError("exact validation failed for at least one run (see " + dir + "/report.md)");
   return 0;
 }

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "io/histogram.hpp"
 
+#include "io/format_number.hpp"
 #include "io/gnuplot.hpp"
 
 #include <algorithm>
@@ -9,16 +10,6 @@
 #include <sstream>
 
 namespace sliverkit::io {
-namespace {
-
-std::string fmt(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
-
-}  // namespace
-
 std::string histogram_png(const std::string& title, const std::string& xlabel, const std::vector<std::string>& names,
                           const std::vector<std::vector<double>>& values, double lo, double hi, int bins) {
   std::ostringstream out;
@@ -32,7 +23,7 @@ std::string histogram_png(const std::string& title, const std::string& xlabel, c
         ++count[static_cast<size_t>(k)];
       }
       for (int k = 0; k < bins; ++k)
-        out << fmt("%.9g", lo + (k + 0.5) * w) << " " << (count[static_cast<size_t>(k)] ? std::to_string(count[static_cast<size_t>(k)]) : "nan") << "\n";
+        out << format_double(lo + (k + 0.5) * w, "%.9g") << " " << (count[static_cast<size_t>(k)] ? std::to_string(count[static_cast<size_t>(k)]) : "nan") << "\n";
       out << "\n\n";
     }
   }

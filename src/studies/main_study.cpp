@@ -4,6 +4,7 @@
 #include "sliverkit_revision.h"
 #include "constants/parameters.hpp"
 #include "io/atomic_file.hpp"
+#include "io/format_number.hpp"
 #include "io/gnuplot.hpp"
 #include "io/histogram.hpp"
 #include "io/point_file.hpp"
@@ -38,12 +39,6 @@ constexpr size_t kScatterRun = 2;  // zeta, random: the experimental paper's cri
 
 double since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-std::string fmt(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
 }
 
 /// io::histogram_png, a gnuplot failure reported as bad input (the user's machine).
@@ -83,7 +78,7 @@ MainStudy run_main_study(const MainStudyOptions& o) {
 
   // 1. The point set: generated, refined once to Ratio Property [rho0], written bit-exactly.
   note("generating " + std::to_string(o.n) + " uniform points (seed " + std::to_string(o.seed) + "), refining to rho0 = " +
-       fmt("%g", o.rho0));
+       io::format_double(o.rho0, "%g"));
   auto t0 = std::chrono::steady_clock::now();
   pointsets::GeneratorOptions g;
   g.generator = pointsets::Generator::uniform;
@@ -128,7 +123,7 @@ MainStudy run_main_study(const MainStudyOptions& o) {
     if (i == 0) {
       study.before = m.run.before;
       note(std::to_string(ref.points.size()) + " vertices, " + std::to_string(study.before.tetrahedra) +
-           " tetrahedra, max r/l " + fmt("%.6f", ref.max_ratio) +
+           " tetrahedra, max r/l " + io::format_double(ref.max_ratio, "%.6f") +
            (ref.reached ? "" : " (Ratio Property NOT reached: " + ref.stop_reason + ")"));
     }
     const std::string weights_path = dir + "/runs/" + s.name() + ".weights";
@@ -187,25 +182,25 @@ MainStudy run_main_study(const MainStudyOptions& o) {
     table.rows.push_back(r);
   };
   row("tetrahedra", std::to_string(before.tetrahedra), [&](size_t i) { return std::to_string(after[i].tetrahedra); });
-  row("min sigma = V/L^3", fmt("%.5f", before.sigma.min.value), [&](size_t i) { return fmt("%.5f", after[i].sigma.min.value); });
-  row("min dihedral, true (deg)", fmt("%.3f", before.zeta_true.min.value),
-      [&](size_t i) { return fmt("%.3f", after[i].zeta_true.min.value); });
-  row("min dihedral, sine/CGAL (deg)", fmt("%.3f", before.zeta_folded.min.value),
-      [&](size_t i) { return fmt("%.3f", after[i].zeta_folded.min.value); });
+  row("min sigma = V/L^3", io::format_double(before.sigma.min.value, "%.5f"), [&](size_t i) { return io::format_double(after[i].sigma.min.value, "%.5f"); });
+  row("min dihedral, true (deg)", io::format_double(before.zeta_true.min.value, "%.3f"),
+      [&](size_t i) { return io::format_double(after[i].zeta_true.min.value, "%.3f"); });
+  row("min dihedral, sine/CGAL (deg)", io::format_double(before.zeta_folded.min.value, "%.3f"),
+      [&](size_t i) { return io::format_double(after[i].zeta_folded.min.value, "%.3f"); });
   row("cells zeta < 5 deg (true)", std::to_string(before.slivers_zeta_true),
       [&](size_t i) { return std::to_string(after[i].slivers_zeta_true); });
   row("cells zeta < 5 deg (sine)", std::to_string(before.slivers_zeta_folded),
       [&](size_t i) { return std::to_string(after[i].slivers_zeta_folded); });
   row("cells sigma < 0.01", std::to_string(before.slivers_sigma),
       [&](size_t i) { return std::to_string(after[i].slivers_sigma); });
-  row("max r/l", fmt("%.4f", before.radius_edge.max.value), [&](size_t i) { return fmt("%.4f", after[i].radius_edge.max.value); });
+  row("max r/l", io::format_double(before.radius_edge.max.value, "%.4f"), [&](size_t i) { return io::format_double(after[i].radius_edge.max.value, "%.4f"); });
   row("weights changed", "-", [&](size_t i) { return std::to_string(runs[i]["weights_changed"].get<size_t>()); });
   row("decisions (cross-checked)", "-", [&](size_t i) { return std::to_string(runs[i]["decisions"].get<size_t>()); });
   row("mismatches (exact used)", "-", [&](size_t i) { return std::to_string(runs[i]["mismatches"].get<size_t>()); });
   row("exact validation", "-", [&](size_t i) { return yes_no(runs[i]["validation"]["passed"].get<bool>()); });
-  row("seconds, exudation", "-", [&](size_t i) { return fmt("%.2f", runs[i]["seconds_exudation"].get<double>()); });
-  row("seconds, run (all phases)", fmt("%.2f", seconds_refinement) + " (refine)",
-      [&](size_t i) { return fmt("%.2f", runs[i]["seconds_run"].get<double>()); });
+  row("seconds, exudation", "-", [&](size_t i) { return io::format_double(runs[i]["seconds_exudation"].get<double>(), "%.2f"); });
+  row("seconds, run (all phases)", io::format_double(seconds_refinement, "%.2f") + " (refine)",
+      [&](size_t i) { return io::format_double(runs[i]["seconds_run"].get<double>(), "%.2f"); });
 
   Table bins;
   bins.header = {"zeta (true), deg", "Delaunay (before)"};
@@ -233,8 +228,8 @@ MainStudy run_main_study(const MainStudyOptions& o) {
       for (const auto& c : after[i].cells)
         if (!c.degenerate) sigma.back().push_back(c.sigma), zeta.back().push_back(c.zeta_true_deg);
     }
-    const std::string what = std::to_string(ref.points.size()) + " vertices, rho0 = " + fmt("%g", o.rho0) +
-                             ", omega0 = " + fmt("%g", o.omega0);
+    const std::string what = std::to_string(ref.points.size()) + " vertices, rho0 = " + io::format_double(o.rho0, "%g") +
+                             ", omega0 = " + io::format_double(o.omega0, "%g");
     // sigma = V/L^3 with L the shortest edge is not bounded by the regular tetrahedron's
     // 1/(6 sqrt 2) ~ 0.118: the range is the data's.
     double sigma_max = 0;
@@ -308,7 +303,7 @@ MainStudy run_main_study(const MainStudyOptions& o) {
      << o.n << " uniform points, refined to Ratio Property [" << o.rho0
      << "] by inserting circumcentres one at a time, worst first: " << ref.points.size() << " vertices, "
      << before.tetrahedra << " tetrahedra in the periodic Delaunay triangulation of S0 + Z^3, max r/l = "
-     << fmt("%.6f", ref.max_ratio) << (ref.reached ? " (certified exactly)" : " (NOT reached: " + ref.stop_reason + ")")
+     << io::format_double(ref.max_ratio, "%.6f") << (ref.reached ? " (certified exactly)" : " (NOT reached: " + ref.stop_reason + ")")
      << ". Point file: `points.pts` (hex floats, bit-exact).\n\n"
      << "## Exudation\n\n"
      << "Every vertex pumped once (the papers' single pass), omega0 = " << o.omega0
@@ -343,7 +338,7 @@ MainStudy run_main_study(const MainStudyOptions& o) {
   for (const auto& s : kStudies)
     md << "- `runs/" << s.name() << ".weights`, `runs/" << s.name() << ".json`: final weights (bit-exact) and "
        << "the full `sliverkit exude` report of run " << s.label() << "\n";
-  md << "\nTotal time: " << fmt("%.1f", seconds_total) << " s.\n";
+  md << "\nTotal time: " << io::format_double(seconds_total, "%.1f") << " s.\n";
 
   for (const auto& [path, bytes] : pngs) write_file_atomically(path, bytes);
   write_file_atomically(dir + "/report.json", report.dump(2) + "\n");
