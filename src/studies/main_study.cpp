@@ -95,7 +95,6 @@ MainStudy run_main_study(const MainStudyOptions& o) {
   // 2. Four exudations of the same Delaunay triangulation, each run_periodic in memory; the
   // first also keeps the Delaunay triangulation's per-cell measures (the "before" column).
   json runs = json::array();
-  std::vector<quality::Statistics> after;
   for (size_t i = 0; i < kStudies.size(); ++i) {
     const Study& s = kStudies[i];
     note("exudation " + std::to_string(i + 1) + "/" + std::to_string(kStudies.size()) + ": criterion " + s.criterion +
@@ -133,13 +132,12 @@ MainStudy run_main_study(const MainStudyOptions& o) {
     write_file_atomically(report_path, r.dump(2) + "\n");
     if (!m.run.validation.ok())
       throw InputError("exact validation of the exuded triangulation failed: " + m.run.validation.regular.first_problem);
-    after.push_back(m.run.after);
     const auto& v = r["validation"];
     json run = {{"name", s.name()},
                 {"criterion", s.criterion},
                 {"order", s.order},
                 {"check", "cross"},
-                {"after", statistics_bins_json(after.back())},
+                {"after", statistics_bins_json(m.run.after)},
                 {"decisions", r["decisions"]},
                 {"mismatches", r["mismatches"]},
                 {"decision_counters", r["decision_counters"]},
@@ -171,6 +169,8 @@ MainStudy run_main_study(const MainStudyOptions& o) {
     study.runs.push_back(std::move(m));
   }
   const quality::Statistics& before = study.before;
+  // Each run's statistics, where the runs keep them (not copied: their per-cell lists are large).
+  const auto after = [&](size_t i) -> const quality::Statistics& { return study.runs[i].run.after; };
 
   // 3. The table.
   Table table;
@@ -181,19 +181,19 @@ MainStudy run_main_study(const MainStudyOptions& o) {
     for (size_t i = 0; i < kStudies.size(); ++i) r.push_back(f(i));
     table.rows.push_back(r);
   };
-  row("tetrahedra", std::to_string(before.tetrahedra), [&](size_t i) { return std::to_string(after[i].tetrahedra); });
-  row("min sigma = V/L^3", io::format_double(before.sigma.min.value, "%.5f"), [&](size_t i) { return io::format_double(after[i].sigma.min.value, "%.5f"); });
+  row("tetrahedra", std::to_string(before.tetrahedra), [&](size_t i) { return std::to_string(after(i).tetrahedra); });
+  row("min sigma = V/L^3", io::format_double(before.sigma.min.value, "%.5f"), [&](size_t i) { return io::format_double(after(i).sigma.min.value, "%.5f"); });
   row("min dihedral, true (deg)", io::format_double(before.zeta_true.min.value, "%.3f"),
-      [&](size_t i) { return io::format_double(after[i].zeta_true.min.value, "%.3f"); });
+      [&](size_t i) { return io::format_double(after(i).zeta_true.min.value, "%.3f"); });
   row("min dihedral, sine/CGAL (deg)", io::format_double(before.zeta_folded.min.value, "%.3f"),
-      [&](size_t i) { return io::format_double(after[i].zeta_folded.min.value, "%.3f"); });
+      [&](size_t i) { return io::format_double(after(i).zeta_folded.min.value, "%.3f"); });
   row("cells zeta < 5 deg (true)", std::to_string(before.slivers_zeta_true),
-      [&](size_t i) { return std::to_string(after[i].slivers_zeta_true); });
+      [&](size_t i) { return std::to_string(after(i).slivers_zeta_true); });
   row("cells zeta < 5 deg (sine)", std::to_string(before.slivers_zeta_folded),
-      [&](size_t i) { return std::to_string(after[i].slivers_zeta_folded); });
+      [&](size_t i) { return std::to_string(after(i).slivers_zeta_folded); });
   row("cells sigma < 0.01", std::to_string(before.slivers_sigma),
-      [&](size_t i) { return std::to_string(after[i].slivers_sigma); });
-  row("max r/l", io::format_double(before.radius_edge.max.value, "%.4f"), [&](size_t i) { return io::format_double(after[i].radius_edge.max.value, "%.4f"); });
+      [&](size_t i) { return std::to_string(after(i).slivers_sigma); });
+  row("max r/l", io::format_double(before.radius_edge.max.value, "%.4f"), [&](size_t i) { return io::format_double(after(i).radius_edge.max.value, "%.4f"); });
   row("weights changed", "-", [&](size_t i) { return std::to_string(runs[i]["weights_changed"].get<size_t>()); });
   row("decisions (cross-checked)", "-", [&](size_t i) { return std::to_string(runs[i]["decisions"].get<size_t>()); });
   row("mismatches (exact used)", "-", [&](size_t i) { return std::to_string(runs[i]["mismatches"].get<size_t>()); });
@@ -207,7 +207,7 @@ MainStudy run_main_study(const MainStudyOptions& o) {
   for (const auto& s : kStudies) bins.header.push_back(s.label());
   for (size_t k = 0; k < 5; ++k) {
     std::vector<std::string> r{quality::kZetaBinLabels[k], std::to_string(before.zeta_true_bins.count[k])};
-    for (const auto& a : after) r.push_back(std::to_string(a.zeta_true_bins.count[k]));
+    for (const auto& run : study.runs) r.push_back(std::to_string(run.run.after.zeta_true_bins.count[k]));
     bins.rows.push_back(r);
   }
 
@@ -225,7 +225,7 @@ MainStudy run_main_study(const MainStudyOptions& o) {
       names.push_back("after exudation: " + kStudies[i].label());
       sigma.emplace_back();
       zeta.emplace_back();
-      for (const auto& c : after[i].cells)
+      for (const auto& c : after(i).cells)
         if (!c.degenerate) sigma.back().push_back(c.sigma), zeta.back().push_back(c.zeta_true_deg);
     }
     const std::string what = std::to_string(ref.points.size()) + " vertices, rho0 = " + io::format_double(o.rho0, "%g") +
@@ -251,7 +251,7 @@ MainStudy run_main_study(const MainStudyOptions& o) {
                       io::ratio_angle_plot_png(before.cells, geometry::DihedralConvention::true_angle,
                                                     "ratio-angle plot, periodic Delaunay triangulation (" + what + ")")});
       pngs.push_back({dir + "/fig3-after.png",
-                      io::ratio_angle_plot_png(after[kScatterRun].cells, geometry::DihedralConvention::true_angle,
+                      io::ratio_angle_plot_png(after(kScatterRun).cells, geometry::DihedralConvention::true_angle,
                                                     "ratio-angle plot after exudation, " + kStudies[kScatterRun].label() +
                                                         " (" + what + ")")});
     } catch (const io::PlotError& e) {
