@@ -7,6 +7,7 @@
 
 #include "pointsets/generators.hpp"
 #include "support/seed.hpp"
+#include "triangulation/periodic_triangulation.hpp"
 #include "triangulation/refine.hpp"
 
 #include <catch2/catch.hpp>
@@ -81,6 +82,20 @@ TEST_CASE("run_periodic: statistics on CGAL's rebuild equal those of the maintai
   CHECK(rebuilt.after.slivers_sigma == maintained.after.slivers_sigma);
   CHECK(rebuilt.after.zeta_true_bins.count == maintained.after.zeta_true_bins.count);
   CHECK(rebuilt.after.cells.size() == maintained.after.cells.size());
+  // The option takes effect: the per-cell list follows CGAL's cell order, the default the
+  // maintained mesh's (the two orders differ on this input, so the check discriminates).
+  const auto sigmas = [](const quality::Statistics& st) {
+    std::vector<double> v;
+    for (const auto& c : st.cells) v.push_back(c.sigma);
+    return v;
+  };
+  quality::StatisticsOptions keep;
+  keep.keep_cells = true;
+  const auto cgal = quality::compute_statistics(triangulation::periodic_regular(pts, rebuilt.exude.weights), keep);
+  const auto own = quality::compute_statistics(maintained.result, keep);
+  REQUIRE(sigmas(cgal) != sigmas(own));
+  CHECK(sigmas(rebuilt.after) == sigmas(cgal));
+  CHECK(sigmas(maintained.after) == sigmas(own));
 }
 
 TEST_CASE("PeriodicValidation: passed only when every part holds", "[studies][periodic]") {
