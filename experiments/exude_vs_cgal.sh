@@ -102,12 +102,8 @@ ge_angle() {
     else print (a + 0 >= b + 0 ? "yes" : "no") }'
 }
 # sk_below5 FILE: cells below 5 deg (sine convention) after exudation in sliverkit exude's
-# report (after.slivers_sine_below_5; below5_after if a later version flattens it).
-sk_below5() {
-  local v; v="$(json_get "$1" after.slivers_sine_below_5)"
-  [ -n "$v" ] || v="$(json_get "$1" below5_after)"
-  printf '%s' "$v"
-}
+# report (after.slivers.dihedral_below_5_deg_folded, the statistics schema of quality::to_json).
+sk_below5() { json_get "$1" after.slivers.dihedral_below_5_deg_folded; }
 or_na() { if [ -n "${1:-}" ]; then printf '%s' "$1"; else printf 'n/a'; fi; }
 fmt() { if [ -n "${1:-}" ]; then awk -v x="$1" -v d="${2:-3}" 'BEGIN { printf "%.*f", d, x }'; else printf 'n/a'; fi; }
 
@@ -183,7 +179,7 @@ if [ "$sk_available" = 1 ]; then
   for mode in "${modes[@]}"; do
     [ "${sk_ok[$mode]}" = 1 ] || continue
     f="$work/sliverkit_$mode.json"
-    echo "- sliverkit --check $mode: decisions $(or_na "$(json_get "$f" decisions)"), mismatches $(or_na "$(json_get "$f" mismatches)"), total $(fmt "$(json_get "$f" seconds_total)") s, Delaunay $(fmt "$(json_get "$f" seconds_delaunay)") s, exudation/Delaunay $(fmt "$(json_get "$f" exudation_over_delaunay)" 2), tetrahedra $(json_get "$f" before.tetrahedra) -> $(json_get "$f" after.tetrahedra), cells < 5 deg $(json_get "$f" before.slivers_sine_below_5) -> $(sk_below5 "$f")"
+    echo "- sliverkit --check $mode: decisions $(or_na "$(json_get "$f" decisions)"), mismatches $(or_na "$(json_get "$f" mismatches)"), total $(fmt "$(json_get "$f" seconds_total)") s, Delaunay $(fmt "$(json_get "$f" seconds_delaunay)") s, exudation/Delaunay $(fmt "$(json_get "$f" exudation_over_delaunay)" 2), tetrahedra $(json_get "$f" before.tetrahedra) -> $(json_get "$f" after.tetrahedra), cells < 5 deg $(json_get "$f" before.slivers.dihedral_below_5_deg_folded) -> $(sk_below5 "$f")"
   done
   if [ "$cgal_ok" = 1 ] && [ -n "${sk_s[none]:-}${sk_s[cross]:-}" ]; then
     none_r="$(ratio "$cg_s" "${sk_s[none]:-}")" cross_r="$(ratio "$cg_s" "${sk_s[cross]:-}")"

@@ -45,7 +45,7 @@ b = c.get("before", {}); a = c.get("after", {})
 print(f"| {name} | {o['B']['vertices']} | {o['X']['vertices']} | {o['X']['all']['tetrahedra']} | {s(o['B']['seconds'])} | "
       f"{s(o['I']['seconds'])} | {s(o['R']['seconds'])} | {s(o['X']['seconds'])} | {s(o['seconds_total'])} | "
       f"{f(o['R']['all']['min_dihedral_deg'])} → {f(o['X']['all']['min_dihedral_deg'])} | "
-      f"{o['R']['all']['slivers_zeta_below_5']} → {o['X']['all']['slivers_zeta_below_5']} | "
+      f"{o['R']['all']['slivers']['dihedral_below_5_deg_true']} → {o['X']['all']['slivers']['dihedral_below_5_deg_true']} | "
       f"{c.get('vertices', '?')} | {s(c.get('seconds_make_mesh_3', '?'))} | {s(c.get('seconds_exude', '?'))} | "
       f"{f(b.get('min_dihedral', '?'))} → {f(a.get('min_dihedral', '?'))} | {a.get('cells_below_5', '?')} |")
 PY

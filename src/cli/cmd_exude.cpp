@@ -81,16 +81,17 @@ std::string render(const nlohmann::json& r) {
      << ", order " << r["order"].get<std::string>() << ", check " << r["check"].get<std::string>() << ", omega0 "
      << r["omega0"].get<double>() << "\n";
   os << "                          before        after\n";
-  const auto row = [&](const char* name, const char* key) {
-    os << "  " << std::left << std::setw(22) << name << std::right << std::setw(12) << r["before"][key].get<double>()
-       << std::setw(13) << r["after"][key].get<double>() << "\n";
+  const auto row = [&](const char* name, const char* key) {  // key: a JSON pointer into the statistics
+    const nlohmann::json::json_pointer at(key);
+    os << "  " << std::left << std::setw(22) << name << std::right << std::setw(12) << r["before"][at].get<double>()
+       << std::setw(13) << r["after"][at].get<double>() << "\n";
   };
-  row("tetrahedra", "tetrahedra");
-  row("min sigma", "min_sigma");
-  row("min dihedral (deg)", "min_dihedral_deg");
-  row("min sine dihedral", "min_sine_dihedral_deg");
-  row("cells zeta < 5 deg", "slivers_zeta_below_5");
-  row("cells sigma < 0.01", "slivers_sigma");
+  row("tetrahedra", "/tetrahedra");
+  row("min sigma", "/min_sigma");
+  row("min dihedral (deg)", "/min_dihedral_deg");
+  row("min sine dihedral", "/dihedral_folded/min/value");
+  row("cells zeta < 5 deg", "/slivers/dihedral_below_5_deg_true");
+  row("cells sigma < 0.01", "/slivers/sigma_below_threshold");
   os << "  decisions " << r["decisions"].get<size_t>() << ", mismatches " << r["mismatches"].get<size_t>()
      << " (exact answer used); weights changed " << r["weights_changed"].get<size_t>() << "\n";
   const auto& v = r["validation"];

@@ -383,8 +383,14 @@ nlohmann::json extreme_json(const Extreme& x) {
           {"ties", x.ties}, {"exact_candidates", x.candidates}};
 }
 
-nlohmann::json summary_json(const MeasureSummary& m) {
-  return {{"min", extreme_json(m.min)}, {"avg", m.avg}, {"max", extreme_json(m.max)}};
+/// The mean over the non-degenerate cells; null when there are none (like the extremes).
+nlohmann::json avg_or_null(const Statistics& s, const MeasureSummary& m) {
+  if (s.tetrahedra - s.degenerate <= 0) return nullptr;
+  return m.avg;
+}
+
+nlohmann::json summary_json(const Statistics& s, const MeasureSummary& m) {
+  return {{"min", extreme_json(m.min)}, {"avg", avg_or_null(s, m)}, {"max", extreme_json(m.max)}};
 }
 
 nlohmann::json bins_json(const Bins& b, const std::array<const char*, 5>& labels) {
@@ -411,18 +417,18 @@ nlohmann::json to_json(const Statistics& s, DihedralConvention convention) {
       {"negatively_oriented_tetrahedra", s.negative},
       {"max_radius_edge", value_or_null(s.radius_edge.max)},
       {"min_radius_edge", value_or_null(s.radius_edge.min)},
-      {"avg_radius_edge", s.radius_edge.avg},
+      {"avg_radius_edge", avg_or_null(s, s.radius_edge)},
       {"min_sigma", value_or_null(s.sigma.min)},
       {"max_sigma", value_or_null(s.sigma.max)},
-      {"avg_sigma", s.sigma.avg},
+      {"avg_sigma", avg_or_null(s, s.sigma)},
       {"dihedral_convention", to_string(convention)},
       {"min_dihedral_deg", value_or_null(z.min)},
       {"max_dihedral_deg", value_or_null(z.max)},
-      {"avg_dihedral_deg", z.avg},
-      {"radius_edge", summary_json(s.radius_edge)},
-      {"sigma", summary_json(s.sigma)},
-      {"dihedral_true", summary_json(s.zeta_true)},
-      {"dihedral_folded", summary_json(s.zeta_folded)},
+      {"avg_dihedral_deg", avg_or_null(s, z)},
+      {"radius_edge", summary_json(s, s.radius_edge)},
+      {"sigma", summary_json(s, s.sigma)},
+      {"dihedral_true", summary_json(s, s.zeta_true)},
+      {"dihedral_folded", summary_json(s, s.zeta_folded)},
       {"radius_edge_bins", bins_json(s.radius_edge_bins, kRadiusEdgeBinLabels)},
       {"dihedral_true_bins", bins_json(s.zeta_true_bins, kZetaBinLabels)},
       {"dihedral_folded_bins", bins_json(s.zeta_folded_bins, kZetaBinLabels)},
@@ -434,7 +440,6 @@ nlohmann::json to_json(const Statistics& s, DihedralConvention convention) {
         {"sigma_threshold_exact_decisions", s.sigma_threshold_exact_decisions}}},
       {"taxonomy", {{"epsilon", s.options.fuzzy_epsilon}, {"counts", tax}}},
       {"exact_cells", s.exact_cells},
-      {"validation", nullptr},  // filled by `stats --self-check` (exact validators)
   };
 }
 

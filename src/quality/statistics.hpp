@@ -109,10 +109,12 @@ Statistics compute_statistics(const triangulation::PeriodicMesh& mesh, const Sta
 /// angle - t in the convention.  Exposed for tests.
 Sign compare_with_degrees(const DihedralAngle<Exact>& angle, int t, DihedralConvention conv);
 
-/// The statistics as JSON (every key documented in the README of the stats command);
-/// `convention` picks which zeta is reported as min_dihedral_deg.  Contains
-/// "validation": null for the exact validator's report (`stats --self-check`).
-nlohmann::json to_json(const Statistics& s, DihedralConvention convention);
+/// The statistics as JSON: the one schema every command reports statistics in (`stats`,
+/// `exude`/`run`/`sigma0` before and after, every stage of `mesh`; keys documented in the
+/// README's "Statistics JSON" section).  `convention` picks which zeta the flat keys
+/// min/avg/max_dihedral_deg report (named by "dihedral_convention"); both conventions are
+/// always there as dihedral_true and dihedral_folded, with their exact certificates.
+nlohmann::json to_json(const Statistics& s, DihedralConvention convention = DihedralConvention::true_angle);
 
 /// Human-readable table in the layout of the experimental paper's tables.
 std::string render_statistics(const Statistics& s, DihedralConvention convention);

@@ -10,7 +10,6 @@
 #include "io/point_file.hpp"
 #include "io/scatter_plot.hpp"
 #include "pointsets/generators.hpp"
-#include "studies/statistics_json.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -137,7 +136,7 @@ MainStudy run_main_study(const MainStudyOptions& o) {
                 {"criterion", s.criterion},
                 {"order", s.order},
                 {"check", "cross"},
-                {"after", statistics_bins_json(m.run.after)},
+                {"after", quality::to_json(m.run.after)},
                 {"decisions", r["decisions"]},
                 {"mismatches", r["mismatches"]},
                 {"decision_counters", r["decision_counters"]},
@@ -285,7 +284,7 @@ MainStudy run_main_study(const MainStudyOptions& o) {
         {"points_file", points_path}}},
       {"omega0", o.omega0},
       {"check", "cross"},
-      {"before", statistics_bins_json(before)},
+      {"before", quality::to_json(before)},
       {"runs", runs},
       {"figures", json::array()},
       {"figure_note", figure_note},

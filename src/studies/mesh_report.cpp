@@ -30,20 +30,6 @@ nlohmann::json validation_json(const bounded::StageValidation& v) {
           {"first_problem", v.regular.first_problem}};
 }
 
-nlohmann::json stats_json(const quality::Statistics& s) {
-  return {{"tetrahedra", s.tetrahedra},
-          {"min_dihedral_deg", s.zeta_true.min.value},
-          {"avg_dihedral_deg", s.zeta_true.avg},
-          {"max_dihedral_deg", s.zeta_true.max.value},
-          {"min_radius_edge", s.radius_edge.min.value},
-          {"avg_radius_edge", s.radius_edge.avg},
-          {"max_radius_edge", s.radius_edge.max.value},
-          {"min_sigma", s.sigma.min.value},
-          {"slivers_zeta_below_5", s.slivers_zeta_true},
-          {"radius_edge_bins", s.radius_edge_bins.count},
-          {"zeta_bins", s.zeta_true_bins.count}};
-}
-
 nlohmann::json mismatch_log(const std::vector<exudation::MismatchRecord>& log) {
   nlohmann::json a = nlohmann::json::array();
   for (const auto& m : log) a.push_back({{"vertex", m.vertex}, {"kind", m.kind}, {"detail", m.detail}});
@@ -52,8 +38,8 @@ nlohmann::json mismatch_log(const std::vector<exudation::MismatchRecord>& log) {
 
 nlohmann::json stage_json(const bounded::BoundedMesh& m, const bounded::StageStatistics& s,
                           const bounded::StageValidation& v, double secs) {
-  return {{"vertices", m.mesh.points.size()}, {"seconds", secs}, {"all", stats_json(s.all)},
-          {"interior", stats_json(s.interior)}, {"next_to_boundary", stats_json(s.boundary)},
+  return {{"vertices", m.mesh.points.size()}, {"seconds", secs}, {"all", quality::to_json(s.all)},
+          {"interior", quality::to_json(s.interior)}, {"next_to_boundary", quality::to_json(s.boundary)},
           {"validation", validation_json(v)}};
 }
 

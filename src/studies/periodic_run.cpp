@@ -2,7 +2,6 @@
 #include "studies/periodic_run.hpp"
 
 #include "io/atomic_file.hpp"
-#include "studies/statistics_json.hpp"
 #include "triangulation/periodic_triangulation.hpp"
 
 #include <algorithm>
@@ -96,8 +95,8 @@ nlohmann::json exude_report(const PeriodicRun& run, const nlohmann::json& input)
   r["check"] = exudation::to_string(eo.check);
   r["omega0"] = eo.omega0;
   r["seed"] = eo.seed;
-  r["before"] = statistics_summary_json(run.before);
-  r["after"] = statistics_summary_json(run.after);
+  r["before"] = quality::to_json(run.before);
+  r["after"] = quality::to_json(run.after);
   r["min_sigma_before"] = run.before.sigma.min.value;
   r["min_sigma_after"] = run.after.sigma.min.value;
   r["min_dihedral_before_deg"] = run.before.zeta_true.min.value;

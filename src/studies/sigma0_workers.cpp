@@ -174,10 +174,10 @@ void work(const Plan& plan, const std::vector<size_t>& mine, int fd) {
           r["min_zeta_after_deg"] = g12(j["min_dihedral_after_deg"].get<double>());
           r["min_sine_zeta_before_deg"] = g12(j["min_sine_dihedral_before_deg"].get<double>());
           r["min_sine_zeta_after_deg"] = g12(j["min_sine_dihedral_after_deg"].get<double>());
-          r["slivers_zeta5_before"] = std::to_string(b["slivers_zeta_below_5"].get<size_t>());
-          r["slivers_zeta5_after"] = std::to_string(a["slivers_zeta_below_5"].get<size_t>());
-          r["slivers_sigma001_before"] = std::to_string(b["slivers_sigma"].get<size_t>());
-          r["slivers_sigma001_after"] = std::to_string(a["slivers_sigma"].get<size_t>());
+          r["slivers_zeta5_before"] = std::to_string(b["slivers"]["dihedral_below_5_deg_true"].get<size_t>());
+          r["slivers_zeta5_after"] = std::to_string(a["slivers"]["dihedral_below_5_deg_true"].get<size_t>());
+          r["slivers_sigma001_before"] = std::to_string(b["slivers"]["sigma_below_threshold"].get<size_t>());
+          r["slivers_sigma001_after"] = std::to_string(a["slivers"]["sigma_below_threshold"].get<size_t>());
           r["tetrahedra_before"] = std::to_string(b["tetrahedra"].get<size_t>());
           r["tetrahedra_after"] = std::to_string(a["tetrahedra"].get<size_t>());
           r["weights_changed"] = std::to_string(j["weights_changed"].get<size_t>());

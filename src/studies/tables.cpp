@@ -132,13 +132,13 @@ void dist_table(std::ostream& os, const json& dist) {
 json our_dist(const std::vector<std::pair<std::string, const json*>>& stages) {
   json d = json::object();
   for (const auto& [name, s] : stages) {
-    d[name + ", int"] = json::array({(*s)["interior"]["radius_edge_bins"], (*s)["interior"]["zeta_bins"]});
-    d[name + ", bd"] = json::array({(*s)["next_to_boundary"]["radius_edge_bins"], (*s)["next_to_boundary"]["zeta_bins"]});
+    d[name + ", int"] = json::array({(*s)["interior"]["radius_edge_bins"]["counts"], (*s)["interior"]["dihedral_true_bins"]["counts"]});
+    d[name + ", bd"] = json::array({(*s)["next_to_boundary"]["radius_edge_bins"]["counts"], (*s)["next_to_boundary"]["dihedral_true_bins"]["counts"]});
   }
   return d;
 }
 
-long long slivers(const json& s) { return s["all"]["slivers_zeta_below_5"].get<long long>(); }
+long long slivers(const json& s) { return s["all"]["slivers"]["dihedral_below_5_deg_true"].get<long long>(); }
 
 /// The paper's slivers (zeta < 5 degrees) of a stage: the first zeta bin, interior plus
 /// next to the boundary; none when the paper gives no distributions (Table 3).
@@ -190,9 +190,9 @@ void data_set_section(std::ostream& os, const json& p, const std::string& name, 
        << pct(*pI - *pR, *pI) << ", X " << pct(*pR - *pX, *pR) << ")";
   os << ".\n";
   const json &xi = o["X"]["interior"], &xb = o["X"]["next_to_boundary"];
-  os << "- after X: min ζ interior " << fmt_min(xi["min_dihedral_deg"]) << " (" << plain(xi["slivers_zeta_below_5"])
+  os << "- after X: min ζ interior " << fmt_min(xi["min_dihedral_deg"]) << " (" << plain(xi["slivers"]["dihedral_below_5_deg_true"])
      << " slivers), next to the boundary " << fmt_min(xb["min_dihedral_deg"]) << " ("
-     << plain(xb["slivers_zeta_below_5"]) << " slivers); paper: min ζ " << fmt_min(p["rows"]["X"]["zeta"][0])
+     << plain(xb["slivers"]["dihedral_below_5_deg_true"]) << " slivers); paper: min ζ " << fmt_min(p["rows"]["X"]["zeta"][0])
      << " overall";
   if (truthy(p["dist"]))
     os << ", " << plain(p["dist"]["X, int"][1][0]) << " interior and " << plain(p["dist"]["X, bd"][1][0])
@@ -212,8 +212,8 @@ void data_set_section(std::ostream& os, const json& p, const std::string& name, 
     os << "- **X+** (beyond the paper): " << thousands((*xp)["spheres"]["shifted"]) << " of "
        << thousands((*xp)["spheres"]["triangles"]) << " protecting spheres shifted (mean shift "
        << f2((*xp)["spheres"]["mean_shift_over_radius"]) << " R); min ζ interior " << fmt_min(pi["min_dihedral_deg"])
-       << " (" << plain(pi["slivers_zeta_below_5"]) << " slivers), next to the boundary "
-       << fmt_min(pb["min_dihedral_deg"]) << " (" << plain(pb["slivers_zeta_below_5"]) << " slivers); "
+       << " (" << plain(pi["slivers"]["dihedral_below_5_deg_true"]) << " slivers), next to the boundary "
+       << fmt_min(pb["min_dihedral_deg"]) << " (" << plain(pb["slivers"]["dihedral_below_5_deg_true"]) << " slivers); "
        << thousands((*xp)["limits"]["capped_by_boundary"]) << " vertices limited; validation "
        << ((*xp)["ok"].get<bool>() ? "ok" : "FAILED") << ", " << plain((*xp)["mismatches"]) << " mismatches in "
        << thousands((*xp)["decisions"]) << " decisions.\n";
@@ -236,7 +236,7 @@ void summary_row(std::ostream& os, const json& p, const json& o) {
      << fmt_min(o["X"]["interior"]["min_dihedral_deg"]) << " / " << fmt_min(xb["min_dihedral_deg"]) << " | "
      << fmt_min(p["rows"]["X"]["zeta"][0]) << " | ";
   if (xp)
-    os << plain(xb["slivers_zeta_below_5"]) << " → " << plain((*xp)["next_to_boundary"]["slivers_zeta_below_5"])
+    os << plain(xb["slivers"]["dihedral_below_5_deg_true"]) << " → " << plain((*xp)["next_to_boundary"]["slivers"]["dihedral_below_5_deg_true"])
        << " | " << fmt_min(xb["min_dihedral_deg"]) << " → " << fmt_min((*xp)["next_to_boundary"]["min_dihedral_deg"])
        << " | ";
   else

@@ -39,7 +39,7 @@ done
 expect=$(python3 - "$tmp/runs/wheel.json" <<'PY'
 import json, sys
 o = json.load(open(sys.argv[1]))
-s = [o[k]["all"]["slivers_zeta_below_5"] for k in ("I", "R", "X")]
+s = [o[k]["all"]["slivers"]["dihedral_below_5_deg_true"] for k in ("I", "R", "X")]
 tR, tX = o["R"]["all"]["tetrahedra"], o["X"]["all"]["tetrahedra"]
 print(f"ours {s[0]:,} → {s[1]:,} → {s[2]:,}|ours {100.0 * (tX - tR) / tR:+.1f}%, paper -2.4%")
 PY

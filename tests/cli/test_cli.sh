@@ -41,7 +41,7 @@ check "run writes out/report.json" test -s "$tmp/a/out/report.json"
 check "run writes out/report.md" test -s "$tmp/a/out/report.md"
 check "run writes the point file" test -s "$tmp/a/out/points.pts"
 for key in command git_revision seeds input before runs tetrahedra min_sigma min_dihedral_deg \
-           min_sine_dihedral_deg slivers_zeta_below_5 slivers_sigma decisions mismatches decision_counters \
+           dihedral_folded dihedral_below_5_deg_true sigma_below_threshold decisions mismatches decision_counters \
            validation seconds_exudation seconds_total; do
   check "report.json has \"$key\"" grep -q "\"$key\":" "$tmp/a/out/report.json"
 done

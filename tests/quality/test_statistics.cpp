@@ -268,11 +268,19 @@ TEST_CASE("statistics: exact ties, the r/l = 1 boundary, JSON keys and determini
   CHECK(s.sigma.max.exact == "1/36");       // sigma = 1/6
   const auto j = to_json(s, DihedralConvention::true_angle);
   for (const char* k : {"vertices", "tetrahedra", "max_radius_edge", "min_sigma", "min_dihedral_deg",
-                        "radius_edge_bins", "dihedral_true_bins", "taxonomy", "slivers", "validation"})
+                        "radius_edge_bins", "dihedral_true_bins", "dihedral_folded_bins", "taxonomy", "slivers",
+                        "dihedral_true", "dihedral_folded", "radius_edge", "sigma"})
     CHECK(j.contains(k));
-  CHECK(j["validation"].is_null());
+  CHECK_FALSE(j.contains("validation"));  // a command's own (stats --self-check), not the schema's
   CHECK(j["vertices"] == 12);
   CHECK(j["max_radius_edge"] == 1.0);
+  CHECK(j["radius_edge"]["max"]["exact"] == "1");
+  CHECK(j["radius_edge_bins"]["counts"][0] == 3);
+  CHECK(j["slivers"]["dihedral_below_5_deg_true"] == s.slivers_zeta_true);
+  CHECK(j["dihedral_folded"]["min"]["value"] == s.zeta_folded.min.value);
+  // The flat dihedral keys follow the convention; the nested ones are both conventions.
+  CHECK(to_json(s, DihedralConvention::folded)["min_dihedral_deg"] == s.zeta_folded.min.value);
+  CHECK(to_json(s)["min_dihedral_deg"] == s.zeta_true.min.value);
   CHECK(j.dump() == to_json(compute_statistics(m), DihedralConvention::true_angle).dump());
   CHECK_FALSE(render_statistics(s, DihedralConvention::folded).empty());
 }

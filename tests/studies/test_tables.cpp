@@ -4,6 +4,7 @@
 // distributions, the comparison lines (slivers I -> R -> X, #tet change by X), the summary;
 // a table without the paper's distributions (Table 3), one not run, one failed.
 #include "io/atomic_file.hpp"
+#include "quality/statistics.hpp"
 #include "studies/tables.hpp"
 
 #include <catch2/catch.hpp>
@@ -19,11 +20,23 @@ using nlohmann::json;
 using sliverkit::studies::TablesPage;
 using sliverkit::studies::TablesRun;
 
-json stats(long tets, std::array<double, 3> rl, std::array<double, 3> zeta, long slivers, json rl_bins, json zeta_bins) {
-  return {{"tetrahedra", tets},           {"min_radius_edge", rl[0]},  {"avg_radius_edge", rl[1]},
-          {"max_radius_edge", rl[2]},     {"min_dihedral_deg", zeta[0]}, {"avg_dihedral_deg", zeta[1]},
-          {"max_dihedral_deg", zeta[2]},  {"slivers_zeta_below_5", slivers}, {"radius_edge_bins", rl_bins},
-          {"zeta_bins", zeta_bins}};
+/// A statistics record in the kit's one schema (quality::to_json), with the fields the
+/// tables read: #tet, r/l and zeta min/avg/max, the slivers and the bins.
+json stats(long tets, std::array<double, 3> rl, std::array<double, 3> zeta, long slivers,
+           std::array<long, 5> rl_bins, std::array<long, 5> zeta_bins) {
+  sliverkit::quality::Statistics s;
+  s.tetrahedra = tets;
+  const auto summary = [](sliverkit::quality::MeasureSummary& m, std::array<double, 3> v) {
+    m.min.value = v[0], m.min.cell = 0;
+    m.avg = v[1];
+    m.max.value = v[2], m.max.cell = 0;
+  };
+  summary(s.radius_edge, rl);
+  summary(s.zeta_true, zeta);
+  s.slivers_zeta_true = slivers;
+  s.radius_edge_bins.count = rl_bins;
+  s.zeta_true_bins.count = zeta_bins;
+  return sliverkit::quality::to_json(s);
 }
 
 /// A stage of `mesh --json`: all cells, interior, next to the boundary (the counts add up).
