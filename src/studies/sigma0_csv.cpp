@@ -42,6 +42,7 @@ std::string sanitize(std::string s) {
 
 std::string format_csv(const Csv& c) {
   std::string s = "# git_revision " + c.git_revision + "\n# command " + c.command + "\n";
+  if (!c.code_revision.empty()) s += "# code_revision " + c.code_revision + "\n";
   for (size_t i = 0; i < kColumns.size(); ++i) s += (i ? "," : "") + kColumns[i];
   s += "\n";
   for (const auto& r : c.rows) s += csv_line(r);
@@ -60,6 +61,7 @@ Csv parse_csv(const std::string& text, const std::string& name) {
     if (line[0] == '#') {
       if (line.rfind("# git_revision ", 0) == 0) c.git_revision = line.substr(15);
       if (line.rfind("# command ", 0) == 0) c.command = line.substr(10);
+      if (line.rfind("# code_revision ", 0) == 0) c.code_revision = line.substr(16);
       continue;
     }
     const auto cells = split(line, ',');
@@ -108,9 +110,14 @@ bool killed_from_outside(const std::string& status) {
   return false;
 }
 
-std::map<size_t, Row> resumable_rows(const Csv& old, const Plan& plan, const std::string& path) {
+std::map<size_t, Row> resumable_rows(const Csv& old, const Plan& plan, const std::string& path,
+                                     const std::string& code_revision) {
   if (old.command != plan.command)
     throw io::InputError("--resume: " + path + " was written by another sweep: '" + old.command + "'");
+  if (old.code_revision != code_revision)
+    throw io::InputError("--resume: " + path + " was written by code revision '" + old.code_revision +
+                         "', this binary is code revision '" + code_revision +
+                         "' (rows of two versions of the code do not make one report): run without --resume");
   std::map<std::string, size_t> index;
   for (size_t i = 0; i < plan.runs.size(); ++i) {
     const Row k = key_row(plan, plan.runs[i]);

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// sigma0.csv, the store of the sigma0 sweep: two comment lines (# git_revision, # command),
+// sigma0.csv, the store of the sigma0 sweep: three comment lines (# git_revision, # command,
+// # code_revision: the last commit that changed the code, the provenance stamp of issue 15),
 // the header, one row per run in the plan's order.  Everything else the sweep writes
 // (summary.json, report.md, the figures) is computed from this file alone, and --resume
 // keeps its finished rows.
@@ -20,6 +21,7 @@ using Row = std::map<std::string, std::string>;
 
 struct Csv {
   std::string git_revision, command;
+  std::string code_revision;  ///< SLIVERKIT_CODE_REVISION of the writer (empty in older files)
   std::vector<Row> rows;
 };
 
@@ -34,7 +36,7 @@ inline std::string g17(double v) { return fmt("%.17g", v); }
 /// `s` with every ',', '\n' and '\r' replaced by ';' (a failure reason as one cell).
 std::string sanitize(std::string s);
 
-/// The whole file: the two comment lines, the header, the rows.
+/// The whole file: the comment lines, the header, the rows.
 std::string format_csv(const Csv& c);
 
 /// Parses a file's text (`name` in messages); io::InputError "<name>:<line>: ..." on a row
@@ -55,8 +57,10 @@ Row key_row(const Plan& plan, const RunSpec& s);
 bool killed_from_outside(const std::string& status);
 
 /// --resume: the rows of `old` (read from `path`) to keep, by run index in `plan`: every row
-/// but those killed from outside.  io::InputError when `old` was written by another sweep
-/// or holds a row that is not a run of this plan.
-std::map<size_t, Row> resumable_rows(const Csv& old, const Plan& plan, const std::string& path);
+/// but those killed from outside.  io::InputError when `old` was written by another sweep,
+/// by other code (its code_revision is not `code_revision`: rows of two versions of the code
+/// may not make one report), or holds a row that is not a run of this plan.
+std::map<size_t, Row> resumable_rows(const Csv& old, const Plan& plan, const std::string& path,
+                                     const std::string& code_revision);
 
 }  // namespace sliverkit::studies::sigma0

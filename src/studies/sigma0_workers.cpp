@@ -239,6 +239,7 @@ SweepSummary sweep(const Plan& plan, const sigma0_mpi::Session& mpi) {
   const std::string csv_path = o.out + "/sigma0.csv";
   Csv csv;
   csv.git_revision = SLIVERKIT_GIT_REVISION;
+  csv.code_revision = SLIVERKIT_CODE_REVISION;
   csv.command = plan.command;
   SweepSummary summary;
   std::map<size_t, Row> rows;  // rank 0: every row so far, by run index
@@ -247,7 +248,7 @@ SweepSummary sweep(const Plan& plan, const sigma0_mpi::Session& mpi) {
     std::error_code ec;
     fs::create_directories(o.out, ec);
     if (ec) throw io::InputError("--out " + o.out + ": " + ec.message());
-    if (o.resume && fs::exists(csv_path)) rows = resumable_rows(read_csv(csv_path), plan, csv_path);
+    if (o.resume && fs::exists(csv_path)) rows = resumable_rows(read_csv(csv_path), plan, csv_path, csv.code_revision);
     for (const auto& [i, r] : rows) resumed_text += std::to_string(i) + ",";
     csv.rows.clear();
     for (const auto& [i, r] : rows) csv.rows.push_back(r);

@@ -17,7 +17,8 @@ check "sweep b exits 0" [ $? -eq 0 ]
 csv=$tmp/a/sigma0.csv
 check "first line: # git_revision" grep -q '^# git_revision ' <(sed -n 1p "$csv")
 check "second line: # command sliverkit sigma0" grep -q '^# command sliverkit sigma0 .*--rho0 2' <(sed -n 2p "$csv")
-header=$(sed -n 3p "$csv")
+check "third line: # code_revision of a commit" grep -Eq '^# code_revision [0-9a-f]{7,}(-dirty)?$' <(sed -n 3p "$csv")
+header=$(sed -n 4p "$csv")
 for col in rho0_target rho0_achieved omega0 n vertices seed order criterion status min_sigma_before min_sigma_after \
            min_zeta_before_deg min_zeta_after_deg slivers_zeta5_before slivers_zeta5_after slivers_sigma001_before \
            slivers_sigma001_after fraction_weights_changed decisions mismatches; do
@@ -25,12 +26,12 @@ for col in rho0_target rho0_achieved omega0 n vertices seed order criterion stat
 done
 check "the last three columns are the timings" \
   [ "$(awk -F, '{print $(NF-2)","$(NF-1)","$NF}' <<<"$header")" = "seconds_refinement,seconds_exudation,seconds_run" ]
-check "one row per run (2 seeds x 2 orders)" [ "$(tail -n +4 "$csv" | wc -l)" -eq 4 ]
+check "one row per run (2 seeds x 2 orders)" [ "$(tail -n +5 "$csv" | wc -l)" -eq 4 ]
 check "every row has as many fields as the header" \
-  [ "$(awk -F, 'NR>=3{print NF}' "$csv" | sort -u | wc -l)" -eq 1 ]
-check "every run ok" [ "$(tail -n +4 "$csv" | grep -c ',ok,')" -eq 4 ]
+  [ "$(awk -F, 'NR>=4{print NF}' "$csv" | sort -u | wc -l)" -eq 1 ]
+check "every run ok" [ "$(tail -n +5 "$csv" | grep -c ',ok,')" -eq 4 ]
 check "exudation does not lower sigma0" \
-  awk -F, 'NR==3{for(i=1;i<=NF;i++)c[$i]=i} NR>3{if ($c["min_sigma_after"] < $c["min_sigma_before"]) exit 1}' "$csv"
+  awk -F, 'NR==4{for(i=1;i<=NF;i++)c[$i]=i} NR>4{if ($c["min_sigma_after"] < $c["min_sigma_before"]) exit 1}' "$csv"
 strip() { grep -v '^#' "$1" | awk -F, -v OFS=, '{NF-=3; print}'; }
 check "deterministic except the timing columns" cmp -s <(strip "$tmp/a/sigma0.csv") <(strip "$tmp/b/sigma0.csv")
 check "summary.json written" [ -s "$tmp/a/summary.json" ]
@@ -60,6 +61,10 @@ expect_error "pair-n-rho0 length mismatch" "pair-n-rho0" sigma0 --rho0 1,2 --n 5
 expect_error "report-only without a CSV" "cannot open" sigma0 --report-only "$tmp/nowhere"
 expect_error "--resume of another sweep's CSV" "written by another sweep" \
   sigma0 --rho0 1.5 --omega0 0.45 --n 80 --seeds 2 --quiet --resume --out "$tmp/a"
+mkdir -p "$tmp/stale"
+sed -e 's/^# code_revision .*/# code_revision 0000000/' -e "s|--out $tmp/a$|--out $tmp/stale|" "$csv" >"$tmp/stale/sigma0.csv"
+expect_error "--resume of rows written by other code" "written by code revision '0000000'" \
+  "${sweep[@]}" --resume --out "$tmp/stale"
 expect_error "--jobs out of range" "--jobs" sigma0 --jobs 5000 --out "$tmp/e"
 check "bad input runs nothing" [ ! -e "$tmp/e" ]
 exit $fail

@@ -27,6 +27,7 @@ TEST_CASE("sigma0 csv: rows round-trip byte for byte", "[sigma0]") {
   Csv c;
   c.git_revision = "abc1234";
   c.command = plan.command;
+  c.code_revision = "def5678";
   for (const auto& s : plan.runs) {
     Row r = key_row(plan, s);
     r["status"] = "ok";
@@ -39,8 +40,10 @@ TEST_CASE("sigma0 csv: rows round-trip byte for byte", "[sigma0]") {
   CHECK(c.rows.back()["status"] == "failed:a; b;c");
   const std::string text = format_csv(c);
   CHECK(text.rfind("# git_revision abc1234\n# command sliverkit sigma0 --rho0 2 ", 0) == 0);
+  CHECK(text.find("\n# code_revision def5678\n") != std::string::npos);
   const Csv back = parse_csv(text, "x.csv");
   CHECK(back.git_revision == c.git_revision);
+  CHECK(back.code_revision == c.code_revision);
   CHECK(back.command == c.command);
   REQUIRE(back.rows.size() == c.rows.size());
   CHECK(format_csv(back) == text);
@@ -70,12 +73,13 @@ TEST_CASE("sigma0 csv: --resume keeps the rows of the same sweep, not the killed
   const Plan plan = tiny_plan();
   Csv old;
   old.command = plan.command;
+  old.code_revision = "def5678";
   for (size_t i : {3, 1, 2}) {
     Row r = key_row(plan, plan.runs[i]);
     r["status"] = i == 2 ? "failed:crashed with signal 9 in the exude pipeline" : "ok";
     old.rows.push_back(r);
   }
-  const auto kept = resumable_rows(old, plan, "o/sigma0.csv");
+  const auto kept = resumable_rows(old, plan, "o/sigma0.csv", "def5678");
   REQUIRE(kept.size() == 2);
   CHECK(kept.count(1) == 1);
   CHECK(kept.count(3) == 1);
@@ -85,10 +89,18 @@ TEST_CASE("sigma0 csv: --resume keeps the rows of the same sweep, not the killed
 
   Csv other = old;
   other.command += " --generator bcc";
-  CHECK_THROWS_WITH(resumable_rows(other, plan, "o/sigma0.csv"),
+  CHECK_THROWS_WITH(resumable_rows(other, plan, "o/sigma0.csv", "def5678"),
                     Catch::Matchers::StartsWith("--resume: o/sigma0.csv was written by another sweep"));
   Csv stray = old;
   stray.rows[0]["seed"] = "99";
-  CHECK_THROWS_WITH(resumable_rows(stray, plan, "o/sigma0.csv"),
+  // Staleness cannot land (issue 15): rows of other code are not resumed into this report.
+  CHECK_THROWS_WITH(resumable_rows(old, plan, "o/sigma0.csv", "0a1b2c3"),
+                    "--resume: o/sigma0.csv was written by code revision 'def5678', this binary is code revision "
+                    "'0a1b2c3' (rows of two versions of the code do not make one report): run without --resume");
+  Csv unstamped = old;
+  unstamped.code_revision.clear();
+  CHECK_THROWS_WITH(resumable_rows(unstamped, plan, "o/sigma0.csv", "def5678"),
+                    Catch::Matchers::StartsWith("--resume: o/sigma0.csv was written by code revision ''"));
+  CHECK_THROWS_WITH(resumable_rows(stray, plan, "o/sigma0.csv", "def5678"),
                     "--resume: o/sigma0.csv has a row that is not a run of this sweep (rho0 2, omega0 0.45, n 80, seed 99)");
 }

@@ -51,7 +51,7 @@ check "8 failed rows with their reason (refinement cap), single process" \
 check "8 failed rows with their reason (refinement cap), under mpirun" \
   [ "$(grep -c ',failed:refinement: point cap reached,' "$tmp/mpi/sweep/sigma0.csv")" -eq 8 ]
 check "the last three columns are the timings (the ones left out)" \
-  [ "$(sed -n 3p "$one" | awk -F, '{print $(NF-2)","$(NF-1)","$NF}')" = "seconds_refinement,seconds_exudation,seconds_run" ]
+  [ "$(grep -v "^#" "$one" | head -1 | awk -F, '{print $(NF-2)","$(NF-1)","$NF}')" = "seconds_refinement,seconds_exudation,seconds_run" ]
 check "--jobs 2 CSV = --jobs 1 CSV, in order, but for the timings" \
   cmp -s <(notime "$one") <(notime "$tmp/jobs2/sweep/sigma0.csv")
 check "mpirun -np 2 CSV = single-process CSV, in order, but for the timings" \
@@ -60,10 +60,10 @@ check "... and after sorting" cmp -s <(notime "$one" | sort) <(notime "$tmp/mpi/
 check "mpirun: the same summary.json but for the timings" \
   cmp -s <(grep -v seconds "$tmp/one/sweep/summary.json") <(grep -v seconds "$tmp/mpi/sweep/summary.json")
 
-# Resume: rows 2, 7, 8, 12 and 16 deleted (header lines 1-3 kept); the kept rows carry the
+# Resume: rows 2, 7, 8, 12 and 16 deleted (header lines 1-4 kept); the kept rows carry the
 # single-process timings, which a recomputation would change.
 mkdir -p "$tmp/resume/sweep"
-awk 'NR<=3 || !(NR-3 == 2 || NR-3 == 7 || NR-3 == 8 || NR-3 == 12 || NR-3 == 16)' "$one" >"$tmp/resume/sweep/sigma0.csv"
+awk 'NR<=4 || !(NR-4 == 2 || NR-4 == 7 || NR-4 == 8 || NR-4 == 12 || NR-4 == 16)' "$one" >"$tmp/resume/sweep/sigma0.csv"
 kept=$(grep -vc '^#' "$tmp/resume/sweep/sigma0.csv")
 check "the truncated CSV has 11 rows" [ "$kept" -eq 12 ]
 (cd "$tmp/resume" && timeout 120 "${launch[@]}" "$sk" "${sweep[@]}" --resume >out 2>err)
@@ -72,5 +72,5 @@ check "mpirun --resume ran the 5 missing runs only" grep -q '16 runs (8 failed, 
 check "resumed CSV = single-process CSV but for the timings" \
   cmp -s <(notime "$one") <(notime "$tmp/resume/sweep/sigma0.csv")
 check "the 11 kept rows are untouched (timings included)" \
-  [ "$(grep -Fxc -f <(tail -n +4 "$tmp/resume/sweep/sigma0.csv") <(tail -n +4 "$one"))" -ge 11 ]
+  [ "$(grep -Fxc -f <(tail -n +5 "$tmp/resume/sweep/sigma0.csv") <(tail -n +5 "$one"))" -ge 11 ]
 exit $fail
