@@ -15,6 +15,8 @@ if [ ! -x "$bin" ]; then
   echo "  cmake -S $root -B $root/build -DCMAKE_BUILD_TYPE=Release && cmake --build $root/build --target sliverkit" >&2
   exit 1
 fi
+source "$root/scripts/provenance.sh"
+provenance_require_clean "$0"
 command -v gnuplot >/dev/null || { echo "regenerate.sh: gnuplot not found (apt-get install gnuplot-nox)" >&2; exit 1; }
 
 "$bin" constants --list --format csv --output "$here/constants.csv"
@@ -63,4 +65,8 @@ plot "$data" using 2:(\$1 == 0.65 ? \$4 : 1/0) with linespoints pt 7 ps 0.5 titl
      "$data" using 2:(\$1 == 3 ? \$4 : 1/0) with linespoints pt 7 ps 0.5 title "rho0 = 3"
 unset multiplot
 EOF
+# The provenance stamp of the generated files, in README.md (tests/canary/provenance.sh).
+stamp="Provenance of the generated files: $(provenance_line "$0")"
+sed -i "s|^Provenance of the generated files: .*|$stamp|" "$here/README.md"
+grep -qxF "$stamp" "$here/README.md" || { echo "regenerate.sh: README.md lacks its 'Provenance of the generated files:' line" >&2; exit 1; }
 echo "regenerate.sh: wrote constants.csv constants.md grid.csv grid.md rho0_1_omega0_0.45.json sigma0.png in $here"
