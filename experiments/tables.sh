@@ -31,6 +31,10 @@ while [ $# -gt 0 ]; do
 done
 [ ${#names[@]} -gt 0 ] || names=(permutahedron wheel toothA toothB head hog)
 [ -x "$build/sliverkit" ] || { echo "tables.sh: no $build/sliverkit (run scripts/bootstrap.sh)" >&2; exit 2; }
+source "$here/scripts/provenance.sh"
+if [ "$out_md" = "$here/experiments/TABLES.md" ]; then  # the committed report: from a clean tree only
+  provenance_require_clean "$0" "$here/experiments/datasets.sh" "$here/experiments/make_datasets.cpp"
+fi
 since() { awk -v a="$1" -v b="$(date +%s.%N)" -v f="$2" 'BEGIN { printf f, b - a }'; }
 start=$(date +%s.%N)
 data=$build/datasets
@@ -41,8 +45,8 @@ mkdir -p "$runs"
   { tail -5 "$runs/datasets.log" >&2; exit 1; }
 t_data=$(since "$start" %.1f)
 echo "tables.sh: ${#names[@]} data sets built in $t_data s" >&2
-rev=$(git -C "$here" rev-parse --short HEAD 2>/dev/null || echo unknown)
-[ -z "$(git -C "$here" status --porcelain -- src experiments 2>/dev/null | grep -v 'experiments/TABLES.md\|experiments/tables/')" ] || rev="$rev (with local changes)"
+# The provenance stamp (tests/canary/provenance.sh): the commit, and the last commit of the code.
+rev="$(git -C "$here" rev-parse --short HEAD) ($(provenance_line "$0" "$here/experiments/datasets.sh" "$here/experiments/make_datasets.cpp"))"
 "$build/sliverkit" tables "${names[@]}" "${small[@]}" --data "$data" --paper "$here/src/studies/tables_paper.json" \
   --runs "$runs" --out "$out_md" --figures "$(dirname "$out_md")/tables" --revision "$rev" \
   --datasets-note "experiments/datasets.sh built the ${#names[@]} surfaces in $t_data s ($(grep -c '^file=' "$runs/datasets.log" || true) checked)." \
