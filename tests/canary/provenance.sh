@@ -48,8 +48,8 @@ for r in "${reports[@]}"; do
     echo "FAIL - $r: $stamp is not a commit of this repository"; fail=1; continue
   fi
   last=$(git log -1 --format=%H -- "$r")
-  if [ -z "$last" ]; then  # not committed yet (a working tree under test): judge it against HEAD
-    last=$(git rev-parse HEAD)
+  if [ -z "$last" ] || [ -n "$(git status --porcelain -- "$r")" ]; then
+    last=$(git rev-parse HEAD)  # not committed as it is (a working tree under test): judge it against HEAD
   fi
   if ! git merge-base --is-ancestor "$stamp" "$last"; then
     echo "FAIL - $r: its stamp $stamp is not an ancestor of the commit that made it"; fail=1; continue
