@@ -4,10 +4,11 @@
 # rows of each committed report are re-run at this revision and compared exactly with what is
 # committed (timing columns aside).  A change in src/ that moves a published number fails
 # here until the report is regenerated (the message names the command that regenerates it).
-#   tests/canary/published_rows.py SLIVERKIT [--only NAME]   (NAME: sigma0, constants, empirical)
+#   tests/canary/published_rows.py SLIVERKIT [--only NAME]   (NAME: sigma0, constants, empirical, tables)
 # The rows are chosen from the committed data, not listed here: a sweep's smallest run and
 # its median run (by vertex count), the reference point of paper-constants/ and its whole
-# catalog, the |S0| ~ 1000 column of EMPIRICAL.md's trend table at rho0 = 1.
+# catalog, the |S0| ~ 1000 column of EMPIRICAL.md's trend table at rho0 = 1, the tables of the
+# smallest data set of TABLES.md (Permutahedron: ours, the distributions, the comparisons).
 import csv, io, os, re, subprocess, sys, tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
@@ -54,7 +55,7 @@ def canary_sigma0(sk):
     base = os.path.join(ROOT, "experiments", "sigma0")
     for d in sorted(os.listdir(base)):
         path = os.path.join(base, d, "sigma0.csv")
-        if not os.path.exists(path):
+        if d.endswith(".regenerating") or not os.path.exists(path):
             continue
         rel = os.path.relpath(path, ROOT)
         regen = f"experiments/sigma0/regenerate.sh experiments/sigma0/{d}"
@@ -151,10 +152,53 @@ def canary_empirical(sk):
         ok(rel, f"rho0 = 1, n ~ 1000: all {len(keys)} rows of the trend column equal (time aside)")
 
 
+# ---- experiments/TABLES.md: the smallest data set's tables (Table 1, Permutahedron) ----
+
+def table_block(md_text, title):
+    """The lines of section `title` ("## Table 1: Permutahedron") up to the paper's table."""
+    part = md_text.split(title + "\n", 1)
+    if len(part) < 2:
+        return None
+    body = part[1].split("\n## ", 1)[0]
+    return body.split("The paper's", 1)[0]
+
+
+def mask_time(line):
+    """A table row with the run-time column (the 5th cell) masked."""
+    cells = line.split("|")
+    if len(cells) > 6 and re.search(r"\d", cells[5] or "") and re.search(r"(s|min|h) $", cells[5]):
+        cells[5] = " (time) "
+    return "|".join(cells)
+
+
+def canary_tables(sk):
+    rel, regen = "experiments/TABLES.md", "experiments/tables.sh"
+    name, title = "permutahedron", "## Table 1: Permutahedron"
+    committed = table_block(open(os.path.join(ROOT, rel)).read(), title)
+    if committed is None:
+        fail(rel, f"no section '{title}'", regen)
+        return
+    md_bin = os.path.join(os.path.dirname(sk), "make_datasets")
+    with tempfile.TemporaryDirectory() as tmp:
+        subprocess.run([md_bin, "build", "--out", tmp, "--only", name], check=True, capture_output=True)
+        out = os.path.join(tmp, "T.md")
+        run(sk, ["tables", name, "--data", tmp, "--paper", os.path.join(ROOT, "src", "studies", "tables_paper.json"),
+                 "--runs", os.path.join(tmp, "runs"), "--out", out, "--figures", os.path.join(tmp, "fig"), "--quiet"])
+        fresh = table_block(open(out).read(), title)
+    rows = lambda b: [mask_time(l) for l in b.splitlines() if l.startswith("| ") and not l.startswith("| |")]
+    a, b = rows(committed), rows(fresh or "")
+    if a != b:
+        moved = [f"committed {x!r}, now {y!r}" for x, y in zip(a, b) if x != y]
+        fail(rel, f"{title[3:]}: {len(a)} rows committed, {len(b)} now; " + "; ".join(moved[:4]), regen)
+    else:
+        ok(rel, f"{title[3:]}: all {len(a)} rows of our tables equal (run times aside)")
+
+
 def main():
     sk = os.path.abspath(sys.argv[1])
     only = sys.argv[sys.argv.index("--only") + 1] if "--only" in sys.argv else None
-    for name, f in (("sigma0", canary_sigma0), ("constants", canary_constants), ("empirical", canary_empirical)):
+    for name, f in (("sigma0", canary_sigma0), ("constants", canary_constants), ("empirical", canary_empirical),
+                    ("tables", canary_tables)):
         if only in (None, name):
             try:
                 f(sk)
