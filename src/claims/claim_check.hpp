@@ -10,9 +10,11 @@
 #pragma once
 #include "claims/exact_compare.hpp"
 #include "claims/rng.hpp"
+#include "claims/status.hpp"
 #include "geometry/vec3.hpp"
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -94,6 +96,21 @@ struct SearchLayout {
   bool searchable = false;
 };
 
+/// A baseline that does not use the claim's mechanism (issue 15): the runner evaluates the
+/// check's conclusions on its samples too, and if they hold there as well the check cannot
+/// discriminate and the claim is `vacuous` (status.hpp).  The Sliver Theorem's: the cells of
+/// the unweighted Delaunay triangulation instead of the exuded ones.
+struct Baseline {
+  std::string name;  ///< e.g. "the unweighted Delaunay triangulation (Del S, all weights 0)"
+  std::function<Configuration(Rng&, const Context&)> sample;
+  /// The quantity the conclusion bounds, measured on one sample (the Sliver Theorem: sigma), and
+  /// its name; its extreme over the baseline's samples and over the check's own is reported
+  /// (the minimum if `smallest`, else the maximum).
+  std::string quantity;
+  std::function<double(const Configuration&)> measure;
+  bool smallest = true;
+};
+
 struct ClaimCheck {
   int number = 0;
   std::string title;
@@ -106,6 +123,11 @@ struct ClaimCheck {
   std::function<std::string(const Configuration&, const Context&)> check_hypotheses;
   /// One StepOutcome per entry of `steps`, in order.
   std::function<void(const Configuration&, const Context&, std::vector<StepOutcome>&)> evaluate;
+  /// How the conclusions' measured quantity relates to the claim's (Claims 10-11: a lower
+  /// bound, measured on G ⊂ K); exact unless said.
+  Approximation approximation;
+  /// Evaluated beside the samples when set (vacuous if the conclusions hold on it too).
+  std::optional<Baseline> baseline;
 };
 
 /// Every registered claim check, ordered by claim number.

@@ -2,8 +2,10 @@
 #include "claims/claims_report.hpp"
 
 #include "claims/runner.hpp"
+#include "claims/status.hpp"
 #include "constants/parameters.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -26,6 +28,32 @@ std::string fmt_params(const Exact& r, const Exact& w) {
   return "rho0=" + constants::format_decimal(r) + " omega0=" + constants::format_decimal(w);
 }
 
+/// A ratio only where something was measured (not_exercised: none, no sentinel).
+nlohmann::json measured_ratio_json(const Tally& t) { return t.evaluated() > 0 ? ratio_json(t.sup_log10_ratio) : nullptr; }
+nlohmann::json measured_log_json(const Tally& t) { return t.evaluated() > 0 ? log_json(t.sup_log10_ratio) : nullptr; }
+
+/// The status of the search's best configuration: a tally of that one sample.
+ClaimStatus search_status(const ClaimCheck& c, const SearchResult& r) {
+  Tally t;
+  switch (r.verdict) {
+    case Verdict::held: ++t.held; break;
+    case Verdict::violated: ++t.violated; break;
+    case Verdict::undecided: ++t.undecided; break;
+    case Verdict::not_applicable: ++t.not_applicable; break;
+  }
+  if (r.verdict != Verdict::not_applicable) t.sup_log10_ratio = r.best_log10_ratio;
+  return decide_status(t, false, c.approximation);
+}
+
+const char* side_name(Approximation::Side s) {
+  switch (s) {
+    case Approximation::Side::exact: return "exact";
+    case Approximation::Side::lower_bound: return "lower_bound";
+    case Approximation::Side::upper_bound: return "upper_bound";
+  }
+  return "?";
+}
+
 }  // namespace
 
 std::string render_claim_list() {
@@ -43,13 +71,21 @@ ClaimsReport claims_report(const ClaimsReportOptions& o) {
   std::ostringstream text;
   nlohmann::json jclaims = nlohmann::json::array();
   text << "sliverkit claims: seed " << o.seed << ", " << o.samples << " samples per (rho0, omega0), grid "
-       << o.grid.size() << " points (rho0 in {" << o.rho0_text << "}, omega0 in {" << o.omega0_text << "})\n";
+       << o.grid.size() << " points (rho0 in {" << o.rho0_text << "}, omega0 in {" << o.omega0_text << "})\n"
+       << "statuses: held_tight if sup LHS/RHS >= " << kTightRatio << ", held_loose below; identity_verified: LHS = RHS "
+          "on every sample; not_exercised: no sample met the hypothesis; vacuous: also met by a baseline without the "
+          "claim's mechanism; bound_only: measured on an under- or over-approximation\n";
   for (const ClaimCheck* c : o.checks) {
     const ClaimRun run = run_claim(*c, o.grid, o.samples, o.seed);
-    const std::string status = claim_status(*c, run);
-    const double sup = claim_sup_log10_ratio(*c, run);
+    const ClaimStatus status = claim_status(*c, run);
+    Tally conclusions;  // over the conclusions: measured at all, and their supremum
+    for (size_t s = 0; s < c->steps.size(); ++s)
+      if (c->steps[s].role == StepRole::conclusion) {
+        conclusions.held += run.steps[s].evaluated();
+        conclusions.sup_log10_ratio = std::max(conclusions.sup_log10_ratio, run.steps[s].sup_log10_ratio);
+      }
     const long viol = claim_violations(*c, run);
-    text << "\nClaim " << c->number << " (" << c->title << "): " << status << "\n  " << c->statement
+    text << "\nClaim " << c->number << " (" << c->title << "): " << status.text() << "\n  " << c->statement
          << "\n  samples " << run.samples << " (rejected by hypotheses: " << run.rejected << ")";
     if (o.timing) {
       char b[64];
@@ -65,11 +101,12 @@ ClaimsReport claims_report(const ClaimsReportOptions& o) {
     for (size_t s = 0; s < c->steps.size(); ++s) {
       const auto& spec = c->steps[s];
       const auto& t = run.steps[s];
-      const std::string st = step_status(spec, t);
+      const ClaimStatus st = step_status(*c, s, run);
       char line[400];
       std::snprintf(line, sizeof line, "  %-26s %-10s %8ld %8ld %8ld %8ld  %-14s %s\n", spec.id.c_str(),
                     spec.role == StepRole::conclusion ? "conclusion" : "step", t.held, t.violated, t.undecided,
-                    t.not_applicable, format_ratio(t.sup_log10_ratio).c_str(), st.c_str());
+                    t.not_applicable, t.evaluated() > 0 ? format_ratio(t.sup_log10_ratio).c_str() : "-",
+                    to_string(st.status).c_str());
       text << line;
       nlohmann::json js{{"id", spec.id},
                         {"statement", spec.statement},
@@ -79,9 +116,10 @@ ClaimsReport claims_report(const ClaimsReportOptions& o) {
                         {"violations", t.violated},
                         {"undecided", t.undecided},
                         {"not_applicable", t.not_applicable},
-                        {"sup_ratio", ratio_json(t.sup_log10_ratio)},
-                        {"log10_sup_ratio", log_json(t.sup_log10_ratio)},
-                        {"status", st}};
+                        {"sup_ratio", measured_ratio_json(t)},
+                        {"log10_sup_ratio", measured_log_json(t)},
+                        {"status", to_string(st.status)},
+                        {"status_detail", st.detail}};
       if (!spec.needs.empty()) js["needs"] = spec.needs;
       if (t.worst && std::isfinite(t.sup_log10_ratio))
         js["sup_at"] = {{"rho0", constants::format_decimal(t.sup_rho0)},
@@ -105,10 +143,25 @@ ClaimsReport claims_report(const ClaimsReportOptions& o) {
                       {"samples", run.samples},
                       {"rejected", run.rejected},
                       {"violations", viol},
-                      {"sup_ratio", ratio_json(sup)},
-                      {"log10_sup_ratio", log_json(sup)},
-                      {"status", status},
+                      {"sup_ratio", measured_ratio_json(conclusions)},
+                      {"log10_sup_ratio", measured_log_json(conclusions)},
+                      {"status", to_string(status.status)},
+                      {"status_detail", status.detail},
                       {"steps", jsteps}};
+    if (c->approximation.side != Approximation::Side::exact)
+      jc["approximation"] = {{"side", side_name(c->approximation.side)}, {"what", c->approximation.what}};
+    if (c->baseline) {
+      const Tally& b = run.baseline_conclusions;
+      const std::string extreme = baseline_extremes(*c, run);
+      jc["baseline"] = {{"name", c->baseline->name},   {"samples", run.baseline_samples},
+                        {"rejected", run.baseline_rejected}, {"held", b.held},
+                        {"violations", b.violated},     {"undecided", b.undecided},
+                        {"not_applicable", b.not_applicable}, {"log10_sup_ratio", measured_log_json(b)},
+                        {"extreme", extreme}};
+      text << "  baseline " << c->baseline->name << ": " << run.baseline_samples << " samples, conclusions held on "
+           << b.held << ", violated on " << b.violated << ", undecided on " << b.undecided
+           << (extreme.empty() ? "" : "; " + extreme) << "\n";
+    }
     if (o.timing) jc["seconds"] = run.seconds;
     if (o.search) {
       nlohmann::json jsearch = nlohmann::json::array();
@@ -121,17 +174,18 @@ ClaimsReport claims_report(const ClaimsReportOptions& o) {
         if (spec.id == "given_claim7") continue;  // the same ratio as as_printed
         for (const Context& ctx : o.grid) {
           const SearchResult r = search_bound(*c, ctx, static_cast<int>(s), o.seed, o.iterations);
+          const ClaimStatus rs = search_status(*c, r);
           char line[300];
           std::snprintf(line, sizeof line, "  search %-14s %-28s sup LHS/RHS %-14s (%s, %ld evaluations)\n",
                         spec.id.c_str(), fmt_params(ctx.rho0, ctx.omega0).c_str(),
-                        format_ratio(r.best_log10_ratio).c_str(), to_string(r.verdict).c_str(), r.evaluations);
+                        format_ratio(r.best_log10_ratio).c_str(), to_string(rs.status).c_str(), r.evaluations);
           text << line;
           nlohmann::json jr{{"bound", spec.id},
                             {"rho0", constants::format_decimal(ctx.rho0)},
                             {"omega0", constants::format_decimal(ctx.omega0)},
                             {"sup_ratio", ratio_json(r.best_log10_ratio)},
                             {"log10_sup_ratio", log_json(r.best_log10_ratio)},
-                            {"verdict", to_string(r.verdict)},
+                            {"status", to_string(rs.status)},
                             {"evaluations", r.evaluations}};
           if (r.best) {
             jr["configuration"] = to_string(*r.best);
@@ -144,8 +198,8 @@ ClaimsReport claims_report(const ClaimsReportOptions& o) {
     }
     jclaims.push_back(jc);
   }
-  nlohmann::json j{{"seed", o.seed}, {"samples_per_point", o.samples}, {"rho0", o.rho0_text},
-                   {"omega0", o.omega0_text}, {"claims", jclaims}};
+  nlohmann::json j{{"seed", o.seed},         {"samples_per_point", o.samples}, {"rho0", o.rho0_text},
+                   {"omega0", o.omega0_text}, {"tight_ratio", kTightRatio},    {"claims", jclaims}};
   if (o.search) j["iterations"] = o.iterations;
   return {text.str(), j};
 }

@@ -12,6 +12,8 @@
 #include <cstdarg>
 #include <cstdio>
 #include <functional>
+#include <limits>
+#include <optional>
 #include <map>
 #include <set>
 #include <sstream>
@@ -45,6 +47,22 @@ std::string tag_of(const StudySummary& s) { return "rho" + dec(s.rho0) + "-omega
 std::vector<double> as_double(const std::vector<long>& v) { return {v.begin(), v.end()}; }
 
 const std::vector<double> kThresholds = {0.01, 0.02, 0.05, 0.1};
+
+/// log10(LHS/RHS) of "measured <= K" from log10 measured and log10 log10 K (K astronomic): -inf
+/// when log10 K is beyond the double range (as astronomic_le of the registry rows).
+double astronomic_log10_ratio(double log10_measured, double log10_log10_k) {
+  return log10_log10_k > 300 ? -std::numeric_limits<double>::infinity()
+                             : log10_measured - std::pow(10.0, log10_log10_k);
+}
+
+/// The status of a maximum over `items` against a bound (log10 of max / bound).
+ClaimStatus status_of_maximum(long items, double log10_ratio, const Approximation& a = {}) {
+  return decide_status(tally_of_maximum(items, log10_ratio), false, a);
+}
+
+std::string angle_or(const std::optional<double>& deg, const char* none) {
+  return deg ? fmt("%.2f deg", *deg) : std::string(none);
+}
 const double kQuantiles[] = {0, 0.1, 0.5, 0.9, 0.99, 1};
 
 std::string quantile_cells(const std::vector<double>& v, const char* f) {
@@ -131,19 +149,24 @@ void section(std::ostringstream& md, const StudySummary& s, const EmpiricalOptio
               s.seconds_refinement, o.random_assignments, s.seconds_weighted, s.seconds_trajectories,
               s.seconds_c6 + s.seconds_c78 + s.seconds_c9 + s.seconds_c1011 + s.seconds_theorem, s.seconds_c6,
               s.seconds_c78, s.seconds_c9, s.seconds_c1011, s.seconds_theorem);
-  md << "| claim | measured | paper constant | gap (orders of magnitude) |\n|---|---|---|---|\n";
+  md << "Status (src/claims/status.hpp): held_tight if measured / paper constant >= " << fmt("%g", kTightRatio)
+     << ", held_loose below; not_exercised: no sample met the hypothesis (nothing is measured, no gap printed); "
+        "bound_only: measured on an under-approximation (G ⊂ K: a lower bound); vacuous: the unweighted baseline "
+        "meets it too.\n\n";
+  md << "| claim | measured | paper constant | gap (orders of magnitude) | status |\n|---|---|---|---|---|\n";
   const double m6 = 0.5 * log10_abs(s.c6.max_ratio2);
   md << fmt("| 6 max N(z)/N(x) over %ld empty spheres through x in S0 (Voronoi vertices: %.4f; %ld random points of "
-            "Voronoi cells: %.4f) | %.4f | log10 c_T = %.2f | %.1f |\n",
+            "Voronoi cells: %.4f) | %.4f | log10 c_T = %.2f | %.1f | %s |\n",
             s.c6.spheres, sqrt_d(s.c6.max_ratio2_circumcentres), s.c6.sampled, sqrt_d(s.c6.max_ratio2_sampled),
-            std::pow(10, m6), k.log10_cT, k.log10_cT - m6);
+            std::pow(10, m6), k.log10_cT, k.log10_cT - m6, empirical_status(s, 6).text().c_str());
   // Claims 7, 8: Del S, the exuded triangulation, and the max over the random ones.
   const auto row78 = [&](const std::string& what, const Exact& r7, const Exact& r8, long cells) {
     const double m7 = 0.5 * log10_abs(r7), m8 = 0.5 * log10_abs(r8);
-    md << fmt("| 7 max Z/L, %s (%ld cells) | %.4f | log10 rho1 = %.2f | %.1f |\n", what.c_str(), cells,
-              std::pow(10, m7), k.log10_rho1, k.log10_rho1 - m7);
-    md << fmt("| 8 max edge ratio in triangles, %s | %.4f | log10 C8 = %.2f | %.1f |\n", what.c_str(), std::pow(10, m8),
-              k.log10_C8, k.log10_C8 - m8);
+    md << fmt("| 7 max Z/L, %s (%ld cells) | %.4f | log10 rho1 = %.2f | %.1f | %s |\n", what.c_str(), cells,
+              std::pow(10, m7), k.log10_rho1, k.log10_rho1 - m7, status_of_maximum(cells, m7 - k.log10_rho1).text().c_str());
+    md << fmt("| 8 max edge ratio in triangles, %s | %.4f | log10 C8 = %.2f | %.1f | %s |\n", what.c_str(),
+              std::pow(10, m8), k.log10_C8, k.log10_C8 - m8,
+              status_of_maximum(4 * cells, m8 - k.log10_C8).text().c_str());
   };
   Exact r7 = 0, r8 = 0;
   long cells = 0;
@@ -159,32 +182,48 @@ void section(std::ostringstream& md, const StudySummary& s, const EmpiricalOptio
     }
   }
   if (randoms) row78("max over " + std::to_string(randoms) + " random assignments", r7, r8, cells);
+  // Claim 9: the hypothesis angle qpu < eta0 decides whether anything is measured; without a pair
+  // that meets it there is no ratio and no gap.
   const auto& c9 = s.c9;
-  md << fmt("| 9 min \\|pu\\|/\\|pq\\| at angle < 1/5/10 deg (%ld/%ld/%ld of %ld pairs, %d triangulations) | %.3f / "
-            "%.3f / %.3f | c9 = %.3f | %.2f (at 10 deg) |\n",
-            c9.pairs_below[0], c9.pairs_below[1], c9.pairs_below[2], c9.pairs, s.claim9_triangulations,
-            c9.min_ratio_below[0], c9.min_ratio_below[1], c9.min_ratio_below[2], c9.c9,
-            std::log10(c9.min_ratio_below[2]) - k.log10_c9);
-  md << fmt("| 9 smallest angle of any pair | %.2f deg | | |\n", c9.smallest_angle);
-  md << fmt("| 9 smallest angle with \\|pu\\|/\\|pq\\| < c9 | %.2f deg | log10 eta0 = %.2f (rad) | %.1f |\n",
-            c9.smallest_failing_angle, k.log10_eta0,
-            std::log10(c9.smallest_failing_angle * 3.14159265358979 / 180) - k.log10_eta0);
+  const std::string met = c9.hypothesis_met > 0
+                              ? fmt("max c9 \\|pq\\|/\\|pu\\| %.4f", std::pow(10, c9.sup_log10_ratio_met))
+                              : std::string("-");
+  md << fmt("| 9 pairs with angle qpu < eta0 (the hypothesis): %ld of %ld pairs (%d triangulations)%s | %s | log10 eta0 "
+            "= %.2f (rad), c9 = %.3f | %s | %s |\n",
+            c9.hypothesis_met, c9.pairs, s.claim9_triangulations,
+            c9.hypothesis_undecided ? fmt(", %ld undecided", c9.hypothesis_undecided).c_str() : "", met.c_str(),
+            k.log10_eta0, c9.c9, c9.hypothesis_met > 0 ? fmt("%.1f", -c9.sup_log10_ratio_met).c_str() : "-",
+            empirical_status(s, 9).text().c_str());
+  std::string below;
+  for (int i = 0; i < 3; ++i)
+    below += (i ? " / " : "") + (c9.min_ratio_below[i] ? fmt("%.3f", *c9.min_ratio_below[i]) : std::string("none"));
+  md << fmt("| 9 outside the hypothesis: min \\|pu\\|/\\|pq\\| at angle < 1/5/10 deg (%ld/%ld/%ld pairs) | %s | | | |\n",
+            c9.pairs_below[0], c9.pairs_below[1], c9.pairs_below[2], below.c_str());
+  md << "| 9 smallest angle of any pair | " << angle_or(c9.smallest_angle, "no pair") << " | | | |\n";
+  md << "| 9 smallest angle with \\|pu\\|/\\|pq\\| < c9 | "
+     << angle_or(c9.smallest_failing_angle, "none (no pair has \\|pu\\|/\\|pq\\| < c9)") << " | "
+     << (c9.smallest_failing_angle ? fmt("log10 eta0 = %.2f (rad) | %.1f", k.log10_eta0,
+                                         std::log10(*c9.smallest_failing_angle * 3.14159265358979 / 180) - k.log10_eta0)
+                                   : std::string(" | "))
+     << " | |\n";
   const auto& g = s.growth.stats.back();
   const double nu = 0.5 * log10_abs(g.max_nu2);
-  md << fmt("| 10 max nu(p, G), G = every edge met (%ld edges) | %.3f | log10 log10 nu0 = %.2f | log10 log10 gap %.1f |\n",
-            g.edges, std::pow(10, nu), k.log10_log10_nu0, k.log10_log10_nu0 - std::log10(nu));
-  md << fmt("| 11 max degree of p in G (mean %.2f) | %ld | log10 log10 delta0 = %.2f | log10 log10 gap %.1f |\n",
+  md << fmt("| 10 max nu(p, G), G = every edge met (%ld edges) | %.3f | log10 log10 nu0 = %.2f | log10 log10 gap %.1f | %s |\n",
+            g.edges, std::pow(10, nu), k.log10_log10_nu0, k.log10_log10_nu0 - std::log10(nu),
+            empirical_status(s, 10).text().c_str());
+  md << fmt("| 11 max degree of p in G (mean %.2f) | %ld | log10 log10 delta0 = %.2f | log10 log10 gap %.1f | %s |\n",
             g.mean_degree, g.max_degree, k.log10_log10_delta0,
-            k.log10_log10_delta0 - std::log10(std::log10(static_cast<double>(g.max_degree))));
+            k.log10_log10_delta0 - std::log10(std::log10(static_cast<double>(g.max_degree))),
+            empirical_status(s, 11).text().c_str());
   const auto& th = s.theorem;
   const double ms = 0.5 * log10_abs(th.min_sigma2_exuded), md_ = 0.5 * log10_abs(th.min_sigma2_delaunay);
   md << fmt("| Sliver Theorem min sigma: Del S %.5f, exuded %.5f | %.5f | log10 -log10 sigma0 = %.2f | log10 log10 gap "
-            "%.1f |\n",
+            "%.1f | %s |\n",
             std::pow(10, md_), std::pow(10, ms), std::pow(10, ms), k.log10_neg_log10_sigma0,
-            k.log10_neg_log10_sigma0 - std::log10(-ms));
+            k.log10_neg_log10_sigma0 - std::log10(-ms), empirical_status(s, 15).text().c_str());
   for (const auto& p : th.pigeonhole)
     md << fmt("| pigeonhole sigma < %.2f: subintervals per p max %ld mean %.2f; \\|I(p)\\|/\\|W(p)\\| max %.3f mean "
-              "%.3f; fully covered %ld of %zu | | | |\n",
+              "%.3f; fully covered %ld of %zu | | | | |\n",
               p.threshold, p.max_subintervals, p.mean_subintervals, p.max_covered_fraction, p.mean_covered_fraction,
               p.fully_covered, s.points);
 
@@ -240,10 +279,16 @@ void trend_table(std::ostringstream& md, const std::vector<const StudySummary*>&
       fmt("10^%.2f", k.log10_rho1));
   row("8 max edge ratio in triangles", [](const StudySummary& s) { return fmt("%.4f", sqrt_d(s.max_c8)); },
       fmt("10^%.2f", k.log10_C8));
-  row("9 smallest angle of any pair (deg)", [](const StudySummary& s) { return fmt("%.2f", s.c9.smallest_angle); },
+  row("9 pairs with angle < eta0 (the hypothesis)",
+      [](const StudySummary& s) { return fmt("%ld of %ld", s.c9.hypothesis_met, s.c9.pairs); }, "");
+  row("9 smallest angle of any pair (deg)",
+      [](const StudySummary& s) { return s.c9.smallest_angle ? fmt("%.2f", *s.c9.smallest_angle) : std::string("-"); },
       fmt("eta0 = 10^%.2f rad", k.log10_eta0));
   row("9 smallest angle with \\|pu\\|/\\|pq\\| < c9 (deg)",
-      [](const StudySummary& s) { return fmt("%.2f", s.c9.smallest_failing_angle); }, "");
+      [](const StudySummary& s) {
+        return s.c9.smallest_failing_angle ? fmt("%.2f", *s.c9.smallest_failing_angle) : std::string("none");
+      },
+      "");
   row("10 max nu(p, G)", [](const StudySummary& s) { return fmt("%.3f", sqrt_d(s.growth.stats.back().max_nu2)); },
       fmt("10^10^%.2f", k.log10_log10_nu0));
   row("10 nu(p, G) p99", [](const StudySummary& s) { return fmt("%.3f", quantile(s.growth.stats.back().nu, 0.99)); }, "");
@@ -283,6 +328,49 @@ double quantile(std::vector<double> v, double q) {
   return v[rank - 1];
 }
 
+ClaimStatus empirical_status(const StudySummary& s, int claim) {
+  const PaperConstants k = paper_constants(s.rho0, s.omega0);
+  switch (claim) {
+    case 6: return status_of_maximum(s.c6.spheres, 0.5 * log10_abs(s.c6.max_ratio2) - k.log10_cT);
+    case 7: case 8: {
+      long items = 0;
+      for (const auto& r : claim == 7 ? s.c7 : s.c8) items += r.items;
+      return status_of_maximum(items, 0.5 * log10_abs(claim == 7 ? s.max_c7 : s.max_c8) -
+                                          (claim == 7 ? k.log10_rho1 : k.log10_C8));
+    }
+    case 9: {
+      Tally t;  // a pair is a sample; only those meeting the hypothesis are checked
+      t.violated = s.c9.conclusion_violated;
+      t.held = s.c9.hypothesis_met - s.c9.conclusion_violated;
+      t.undecided = s.c9.hypothesis_undecided;
+      t.not_applicable = s.c9.pairs - s.c9.hypothesis_met - s.c9.hypothesis_undecided;
+      t.sup_log10_ratio = s.c9.sup_log10_ratio_met;
+      return decide_status(t, false);
+    }
+    case 10: case 11: {
+      const auto& g = s.growth.stats.back();
+      const long items = static_cast<long>(g.degree.size());
+      return claim == 10 ? status_of_maximum(items, astronomic_log10_ratio(0.5 * log10_abs(g.max_nu2), k.log10_log10_nu0),
+                                             kGraphApproximation)
+                         : status_of_maximum(items,
+                                             astronomic_log10_ratio(std::log10(static_cast<double>(g.max_degree)),
+                                                                    k.log10_log10_delta0),
+                                             kGraphApproximation);
+    }
+    case 15: {
+      // sigma0 < sigma  <=>  -log10 sigma < -log10 sigma0 = 10^(log10 -log10 sigma0), on every cell.
+      const auto& th = s.theorem;
+      const auto ratio = [&](const Exact& min_sigma2) {
+        return astronomic_log10_ratio(-0.5 * log10_abs(min_sigma2), k.log10_neg_log10_sigma0);
+      };
+      const ClaimStatus own = status_of_maximum(th.cells_exuded, ratio(th.min_sigma2_exuded));
+      return apply_baseline(own, kTheoremBaseline, tally_of_maximum(th.cells_delaunay, ratio(th.min_sigma2_delaunay)),
+                            extremes_text("sigma", true, sqrt_d(th.min_sigma2_delaunay), sqrt_d(th.min_sigma2_exuded)));
+    }
+    default: throw std::invalid_argument("empirical_status: no empirical check of claim " + std::to_string(claim));
+  }
+}
+
 StudySummary summarise_study(const TriangulationStudy& st, const EmpiricalOptions& o) {
   StudySummary s;
   s.rho0 = st.options.rho0;
@@ -307,7 +395,8 @@ StudySummary summarise_study(const TriangulationStudy& st, const EmpiricalOption
   s.seconds_c78 = seconds_since(t);
   const size_t t9 = std::min(st.weighted.size(), static_cast<size_t>(std::max(2, o.claim9_triangulations)));
   s.claim9_triangulations = static_cast<int>(t9);
-  s.c9 = measure_claim9(std::vector<WeightedTriangulation>(st.weighted.begin(), st.weighted.begin() + t9), s.omega0);
+  s.c9 = measure_claim9(std::vector<WeightedTriangulation>(st.weighted.begin(), st.weighted.begin() + t9), s.rho0,
+                        s.omega0);
   s.seconds_c9 = seconds_since(t);
   s.growth = measure_claims10_11(st);
   s.seconds_c1011 = seconds_since(t);

@@ -57,6 +57,12 @@ struct EmpiricalReport {
 /// Every measurement of one study (Claims 6-11, the Sliver Theorem).
 StudySummary summarise_study(const TriangulationStudy& study, const EmpiricalOptions& options);
 
+/// The status (status.hpp) of claim `claim` in one study: 6; 7 and 8 over every weighted
+/// triangulation; 9 from the pairs that meet its hypothesis angle qpu < eta0 (not_exercised when
+/// none does); 10 and 11 bound_only (measured on G ⊂ K); 15, the Sliver Theorem, against its
+/// baseline Del S (vacuous when Del S's min sigma beats sigma0 too).  Throws for another number.
+ClaimStatus empirical_status(const StudySummary& s, int claim);
+
 /// q-quantile (0 <= q <= 1) of v by the nearest-rank rule: the smallest x in v with at least
 /// ceil(q |v|) values <= x (q = 0: the minimum).  v need not be sorted; empty: 0.
 double quantile(std::vector<double> v, double q);

@@ -9,8 +9,6 @@ namespace sliverkit::claims {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-/// A supremum within 0.1% of 1 counts as tight.
-constexpr double kTightLog10 = -0.000435;
 
 std::uint64_t mix(std::uint64_t seed, std::uint64_t a, std::uint64_t b) {
   Rng r(seed ^ (a * 0x100000001B3ull) ^ (b * 0xC2B2AE3D27D4EB4Full));
@@ -77,30 +75,48 @@ Configuration shrink_counterexample(const ClaimCheck& check, const Context& ctx,
   return cf;
 }
 
-ClaimRun run_claim(const ClaimCheck& check, const std::vector<Context>& grid, long samples_per_point,
-                   std::uint64_t seed, bool shrink) {
-  const auto t0 = std::chrono::steady_clock::now();
-  ClaimRun run;
-  run.check = &check;
-  run.steps.resize(check.steps.size());
+namespace {
+
+/// Samples `samples_per_point` configurations at each context of `grid` from `sample` and tallies
+/// every step (and, if `together`, the conclusions per sample).  Shrinks the first violation of
+/// each step when `shrink`.
+void sample_and_tally(const ClaimCheck& check, const std::function<Configuration(Rng&, const Context&)>& sample,
+                      std::uint64_t stream, const std::vector<Context>& grid, long samples_per_point,
+                      std::uint64_t seed, bool shrink, long& samples, long& rejected, std::vector<StepTally>& steps,
+                      Tally* together, double& extreme) {
+  const Baseline* b = check.baseline ? &*check.baseline : nullptr;
+  steps.assign(check.steps.size(), StepTally{});
   std::vector<StepOutcome> out;
   for (size_t g = 0; g < grid.size(); ++g) {
     const Context& ctx = grid[g];
-    Rng rng(mix(seed, static_cast<std::uint64_t>(check.number), g));
+    Rng rng(mix(seed, stream, g));
     for (long i = 0; i < samples_per_point; ++i) {
-      const Configuration cf = check.sample(rng, ctx);
+      const Configuration cf = sample(rng, ctx);
       if (!evaluate_safely(check, cf, ctx, out)) {
-        ++run.rejected;
+        ++rejected;
         continue;
       }
-      ++run.samples;
+      ++samples;
+      if (b && b->measure) {
+        const double m = b->measure(cf);
+        if (std::isnan(extreme) || (b->smallest ? m < extreme : m > extreme)) extreme = m;
+      }
+      bool any_violated = false, any_undecided = false, all_held = true, any_conclusion = false;
+      double sup = -kInf;
       for (size_t s = 0; s < out.size(); ++s) {
-        StepTally& t = run.steps[s];
+        StepTally& t = steps[s];
         switch (out[s].verdict) {
           case Verdict::held: ++t.held; break;
           case Verdict::violated: ++t.violated; break;
           case Verdict::undecided: ++t.undecided; break;
           case Verdict::not_applicable: ++t.not_applicable; break;
+        }
+        if (check.steps[s].role == StepRole::conclusion) {
+          any_conclusion = true;
+          any_violated = any_violated || out[s].verdict == Verdict::violated;
+          any_undecided = any_undecided || out[s].verdict == Verdict::undecided;
+          all_held = all_held && out[s].verdict == Verdict::held;
+          if (out[s].verdict != Verdict::not_applicable) sup = std::max(sup, out[s].log10_ratio);
         }
         if (out[s].verdict != Verdict::not_applicable && out[s].log10_ratio > t.sup_log10_ratio) {
           t.sup_log10_ratio = out[s].log10_ratio;
@@ -114,36 +130,55 @@ ClaimRun run_claim(const ClaimCheck& check, const std::vector<Context>& grid, lo
           t.cx_omega0 = ctx.omega0;
         }
       }
+      if (!together || !any_conclusion) continue;
+      if (any_violated) ++together->violated;
+      else if (any_undecided) ++together->undecided;
+      else if (all_held) ++together->held;
+      else ++together->not_applicable;
+      together->sup_log10_ratio = std::max(together->sup_log10_ratio, sup);
     }
   }
+}
+
+}  // namespace
+
+ClaimRun run_claim(const ClaimCheck& check, const std::vector<Context>& grid, long samples_per_point,
+                   std::uint64_t seed, bool shrink) {
+  const auto t0 = std::chrono::steady_clock::now();
+  ClaimRun run;
+  run.check = &check;
+  sample_and_tally(check, check.sample, static_cast<std::uint64_t>(check.number), grid, samples_per_point, seed,
+                   shrink, run.samples, run.rejected, run.steps, nullptr, run.own_extreme);
+  if (check.baseline)  // its own stream: the claim's samples are the same with or without it
+    sample_and_tally(check, check.baseline->sample, 2000 + static_cast<std::uint64_t>(check.number), grid,
+                     samples_per_point, seed, false, run.baseline_samples, run.baseline_rejected, run.baseline_steps,
+                     &run.baseline_conclusions, run.baseline_extreme);
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return run;
 }
 
-std::string step_status(const StepSpec& spec, const StepTally& t) {
-  if (t.violated > 0) return "violated";
-  if (t.held == 0) return t.undecided > 0 ? "undecided" : "not_exercised";
-  if (spec.kind == StepKind::identity) return "identity_verified";
-  if (t.undecided > 0) return "undecided";
-  return t.sup_log10_ratio >= kTightLog10 ? "held" : "held_loose";
+ClaimStatus step_status(const ClaimCheck& check, size_t step, const ClaimRun& run) {
+  const StepSpec& spec = check.steps[step];
+  return decide_status(run.steps[step], spec.kind == StepKind::identity,
+                       spec.role == StepRole::conclusion ? check.approximation : Approximation{});
 }
 
-std::string claim_status(const ClaimCheck& check, const ClaimRun& run) {
-  bool any_violated = false, any_undecided = false, all_identity = true, any_tight = false, any = false;
+std::string baseline_extremes(const ClaimCheck& check, const ClaimRun& run) {
+  if (!check.baseline || !check.baseline->measure || std::isnan(run.baseline_extreme)) return "";
+  return extremes_text(check.baseline->quantity, check.baseline->smallest, run.baseline_extreme, run.own_extreme);
+}
+
+ClaimStatus claim_status(const ClaimCheck& check, const ClaimRun& run) {
+  std::vector<ClaimStatus> cs;
+  std::vector<std::string> ids;
   for (size_t s = 0; s < check.steps.size(); ++s) {
     if (check.steps[s].role != StepRole::conclusion) continue;
-    const std::string st = step_status(check.steps[s], run.steps[s]);
-    any = true;
-    if (st == "violated") any_violated = true;
-    if (st == "undecided") any_undecided = true;
-    if (check.steps[s].kind != StepKind::identity) all_identity = false;
-    if (st == "held" || st == "identity_verified") any_tight = true;
+    cs.push_back(step_status(check, s, run));
+    ids.push_back(check.steps[s].id);
   }
-  if (!any) return "not_exercised";
-  if (any_violated) return "violated";
-  if (any_undecided) return "undecided";
-  if (all_identity) return "identity_verified";
-  return any_tight ? "held" : "held_loose";
+  const ClaimStatus st = combine_statuses(cs, ids);
+  if (!check.baseline) return st;
+  return apply_baseline(st, check.baseline->name, run.baseline_conclusions, baseline_extremes(check, run));
 }
 
 double claim_sup_log10_ratio(const ClaimCheck& check, const ClaimRun& run) {
@@ -158,15 +193,6 @@ long claim_violations(const ClaimCheck& check, const ClaimRun& run) {
   for (size_t s = 0; s < check.steps.size(); ++s)
     if (check.steps[s].role == StepRole::conclusion) v += run.steps[s].violated;
   return v;
-}
-
-std::string format_ratio(double l) {
-  char buf[64];
-  if (l == -kInf) return "0";
-  if (l == kInf) return "inf";
-  if (l > -300 && l < 300) std::snprintf(buf, sizeof buf, "%.7g", std::pow(10.0, l));
-  else std::snprintf(buf, sizeof buf, "1e%.1f", l);
-  return buf;
 }
 
 // ---------------------------------------------------------------------------- search

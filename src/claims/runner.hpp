@@ -10,14 +10,12 @@
 
 namespace sliverkit::claims {
 
-struct StepTally {
-  long held = 0, violated = 0, undecided = 0, not_applicable = 0;
-  double sup_log10_ratio = -std::numeric_limits<double>::infinity();
+/// The verdicts of one step (status.hpp's Tally) and where they were found.
+struct StepTally : Tally {
   Exact sup_rho0, sup_omega0;            ///< parameters where the supremum was found
   std::optional<Configuration> worst;    ///< configuration attaining sup_log10_ratio
   std::optional<Configuration> counterexample;  ///< first violation, shrunk
   Exact cx_rho0, cx_omega0;
-  long evaluated() const { return held + violated + undecided; }
 };
 
 struct ClaimRun {
@@ -25,6 +23,16 @@ struct ClaimRun {
   long samples = 0;   ///< configurations evaluated (satisfying the hypotheses)
   long rejected = 0;  ///< sampled configurations that missed a hypothesis (not evaluated)
   std::vector<StepTally> steps;
+  /// The check's baseline (ClaimCheck::baseline), sampled as many times, its own seed stream;
+  /// empty without one.  Violations on it are not shrunk (they are the baseline's, not the claim's).
+  long baseline_samples = 0, baseline_rejected = 0;
+  std::vector<StepTally> baseline_steps;
+  /// Per baseline sample, its conclusions together: held if every one held, violated if one
+  /// was, else undecided if one was, else not applicable.
+  Tally baseline_conclusions;
+  /// Baseline::measure's extreme over the baseline's samples and over the check's own (NaN: none).
+  double baseline_extreme = std::numeric_limits<double>::quiet_NaN();
+  double own_extreme = std::numeric_limits<double>::quiet_NaN();
   double seconds = 0;
 };
 
@@ -38,10 +46,15 @@ ClaimRun run_claim(const ClaimCheck& check, const std::vector<Context>& grid, lo
 /// the violation of step `step`.
 Configuration shrink_counterexample(const ClaimCheck& check, const Context& ctx, Configuration cf, int step);
 
-/// Status words shared by the CLI, the JSON and proofs/: "identity_verified", "held",
-/// "held_loose", "violated", "undecided", "not_exercised".
-std::string step_status(const StepSpec& spec, const StepTally& t);
-std::string claim_status(const ClaimCheck& check, const ClaimRun& run);
+/// The status (status.hpp) of step `step`: its tally, and for a conclusion the check's
+/// approximation.
+ClaimStatus step_status(const ClaimCheck& check, size_t step, const ClaimRun& run);
+/// The claim's status: its conclusions' statuses combined, then the baseline (vacuous when the
+/// conclusions hold on it too).
+ClaimStatus claim_status(const ClaimCheck& check, const ClaimRun& run);
+/// The extremes of Baseline::measure as text ("min sigma 0.00244 (the check's own samples: min
+/// sigma 0.0426)"), "" without a baseline.
+std::string baseline_extremes(const ClaimCheck& check, const ClaimRun& run);
 /// Supremum over the conclusion steps (log10).
 double claim_sup_log10_ratio(const ClaimCheck& check, const ClaimRun& run);
 long claim_violations(const ClaimCheck& check, const ClaimRun& run);
@@ -59,8 +72,5 @@ struct SearchResult {
 /// `iterations` candidate evaluations in total (restarts included).  Deterministic.
 SearchResult search_bound(const ClaimCheck& check, const Context& ctx, int step, std::uint64_t seed,
                           long iterations);
-
-/// log10 ratio as text: "0.8660254" or "1e-830.4" when outside the double range.
-std::string format_ratio(double log10_ratio);
 
 }  // namespace sliverkit::claims

@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -92,6 +93,8 @@ std::pair<double, double> sigma2_bounds(const std::array<DPoint, 4>& t) {
 
 /// Lower end of an enclosure as a double, rounded down.
 double lo_double(const constants::Interval& x) { return mpfr_get_d(x.lo(), MPFR_RNDD); }
+/// Upper end, rounded up.
+double hi_double(const constants::Interval& x) { return mpfr_get_d(x.hi(), MPFR_RNDU); }
 
 }  // namespace
 
@@ -435,18 +438,48 @@ RatioMax measure_claim8(const PeriodicMesh& m, bool filtered) {
 
 // ---- Claim 9 -----------------------------------------------------------------------------
 
-Claim9Result measure_claim9(const std::vector<WeightedTriangulation>& ts, const Exact& omega0) {
+Claim9Pair decide_claim9_pair(const EPoint& a, const EPoint& b, const Exact& omega0, double lo_log10_eta0,
+                              double hi_log10_eta0) {
+  constexpr double kMargin = 1e-6;
+  Claim9Pair r;
+  const Exact a2 = geometry::squared_norm(a), b2 = geometry::squared_norm(b);
+  const bool acute = sgn(geometry::dot(a, b)) > 0;
+  const double log10_sin = 0.5 * (log10_abs(geometry::squared_norm(geometry::cross(a, b))) - log10_abs(Exact(a2 * b2)));
+  r.log10_eta0_over_sin = acute ? hi_log10_eta0 - log10_sin : hi_log10_eta0;
+  if (!acute || log10_sin > hi_log10_eta0 + kMargin) return r;  // missed: nothing to check
+  if (log10_sin >= lo_log10_eta0 - kMargin) {
+    r.hypothesis = Claim9Pair::Hypothesis::undecided;
+    r.conclusion = Verdict::undecided;
+    r.log10_ratio = kInf;
+    return r;
+  }
+  r.hypothesis = Claim9Pair::Hypothesis::met;
+  const Exact c = (1 - omega0) * (1 - omega0);  // (1 - omega0)^2 a2 <= 4 b2
+  r.conclusion = le(Exact(c * a2), Exact(4 * b2));
+  r.log10_ratio = log10_ratio_from_squares(Exact(c * a2), Exact(4 * b2));
+  return r;
+}
+
+Claim9Result measure_claim9(const std::vector<WeightedTriangulation>& ts, const Exact& rho0, const Exact& omega0) {
   Claim9Result r;
   r.c9 = (1 - omega0.get_d()) / 2;
+  const auto cc = constants::evaluate_claim_constants(rho0, omega0, 30);
+  const double lo_eta0 = lo_double(cc.get("log10_eta0")), hi_eta0 = hi_double(cc.get("log10_eta0"));
+  // A double angle above this is certainly >= eta0 (acos of a cosine within 1e-15 errs by < 1e-7 rad).
+  const double certain_rad = (hi_eta0 < -300 ? 0.0 : std::pow(10.0, hi_eta0)) + 1e-7;
   const double limits[3] = {1, 5, 10};
   std::vector<EdgeGraph> gs;
   for (const auto& t : ts) gs.push_back(graph_of(t.mesh));
   if (ts.empty()) return r;
-  const auto& pts = ts[0].mesh.points;
+  const auto& mesh = ts[0].mesh;
+  const auto& pts = mesh.points;
   const auto vec = [&](int p, const GraphEdge& e) {
     const auto& a = pts[p];
     const auto& b = pts[e.q];
     return Vec3<double>{b.x + e.o[0] - a.x, b.y + e.o[1] - a.y, b.z + e.o[2] - a.z};
+  };
+  const auto min_into = [](std::optional<double>& m, double v) {
+    if (!m || v < *m) m = v;
   };
   for (size_t i = 0; i < gs.size(); ++i)
     for (size_t j = 0; j < gs.size(); ++j) {
@@ -458,16 +491,26 @@ Claim9Result measure_claim9(const std::vector<WeightedTriangulation>& ts, const 
             const auto a = vec(static_cast<int>(p), eq), b = vec(static_cast<int>(p), eu);
             const double la = std::sqrt(geometry::squared_norm(a)), lb = std::sqrt(geometry::squared_norm(b));
             const double c = std::max(-1.0, std::min(1.0, geometry::dot(a, b) / (la * lb)));
-            const double deg = std::acos(c) * 180.0 / 3.14159265358979323846;
+            const double rad = std::acos(c);
+            const double deg = rad * 180.0 / 3.14159265358979323846;
             const double ratio = lb / la;
             ++r.pairs;
-            r.smallest_angle = std::min(r.smallest_angle, deg);
+            min_into(r.smallest_angle, deg);
             for (int k = 0; k < 3; ++k)
               if (deg < limits[k]) {
                 ++r.pairs_below[k];
-                r.min_ratio_below[k] = std::min(r.min_ratio_below[k], ratio);
+                min_into(r.min_ratio_below[k], ratio);
               }
-            if (ratio < r.c9) r.smallest_failing_angle = std::min(r.smallest_failing_angle, deg);
+            if (ratio < r.c9) min_into(r.smallest_failing_angle, deg);
+            if (rad > certain_rad) continue;  // the hypothesis angle < eta0 certainly fails
+            const EPoint P = at(mesh, static_cast<int>(p), Offset{0, 0, 0});
+            const Claim9Pair d = decide_claim9_pair(EPoint(at(mesh, eq.q, eq.o) - P), EPoint(at(mesh, eu.q, eu.o) - P),
+                                                    omega0, lo_eta0, hi_eta0);
+            if (d.hypothesis == Claim9Pair::Hypothesis::undecided) ++r.hypothesis_undecided;
+            if (d.hypothesis != Claim9Pair::Hypothesis::met) continue;
+            ++r.hypothesis_met;
+            if (d.conclusion == Verdict::violated) ++r.conclusion_violated;
+            r.sup_log10_ratio_met = std::max(r.sup_log10_ratio_met, d.log10_ratio);
           }
     }
   return r;
@@ -634,8 +677,14 @@ SliverTheoremResult measure_sliver_theorem(const TriangulationStudy& st, const s
     }
     return best;
   };
-  if (!st.weighted.empty()) r.min_sigma2_delaunay = min_sigma2(st.weighted[0].mesh);
-  if (st.weighted.size() > 1) r.min_sigma2_exuded = min_sigma2(st.weighted[1].mesh);
+  if (!st.weighted.empty()) {
+    r.min_sigma2_delaunay = min_sigma2(st.weighted[0].mesh);
+    r.cells_delaunay = static_cast<long>(st.weighted[0].mesh.cells.size());
+  }
+  if (st.weighted.size() > 1) {
+    r.min_sigma2_exuded = min_sigma2(st.weighted[1].mesh);
+    r.cells_exuded = static_cast<long>(st.weighted[1].mesh.cells.size());
+  }
   for (double th : thresholds) {
     PigeonholeStats ps;
     ps.threshold = th;
@@ -682,7 +731,8 @@ namespace {
 struct RegistryData {
   std::unique_ptr<TriangulationStudy> study;
   std::vector<Configuration> c6, c7, c8, c9, c10, c15;
-  double hi_log10_eta0 = kInf;
+  std::vector<Configuration> c15_delaunay;  ///< the Sliver Theorem's baseline: the cells of Del S
+  double lo_log10_eta0 = -kInf, hi_log10_eta0 = kInf;
   double lo_log10_log10_nu0 = kInf, lo_log10_log10_delta0 = kInf, lo_log10_neg_log10_sigma0 = kInf;
 };
 
@@ -714,7 +764,8 @@ const RegistryData& registry_data(const Exact& rho0, const Exact& omega0) {
   }
   if (!d.study->ratio_reached) unreachable[rho0.get_str()] = true;
   const auto cc = constants::evaluate_claim_constants(rho0, omega0, 30);
-  d.hi_log10_eta0 = mpfr_get_d(cc.get("log10_eta0").hi(), MPFR_RNDU);
+  d.lo_log10_eta0 = lo_double(cc.get("log10_eta0"));
+  d.hi_log10_eta0 = hi_double(cc.get("log10_eta0"));
   d.lo_log10_log10_nu0 = lo_double(cc.get("log10_log10_nu0"));
   d.lo_log10_log10_delta0 = lo_double(cc.get("log10_log10_delta0"));
   d.lo_log10_neg_log10_sigma0 = lo_double(cc.get("log10_neg_log10_sigma0"));
@@ -742,6 +793,7 @@ const RegistryData& registry_data(const Exact& rho0, const Exact& omega0) {
         d.c8.push_back(std::move(tri));
       }
       if (wt.label == "exuded") d.c15.push_back(cf);
+      if (wt.label == "delaunay") d.c15_delaunay.push_back(cf);
       d.c7.push_back(std::move(cf));
     }
   // Claim 9: at every p, for each ordered pair (T1, T2) of different triangulations, the pair
@@ -799,9 +851,20 @@ std::string no_study(const Configuration& cf) {
   return cf.points.empty() ? "no triangulation (CGAL backend not linked, or Ratio Property [rho0] not reached)" : "";
 }
 
-/// P_i^2 <= omega0^2 |p_i - p_j|^2 within the configuration (N(p) <= every edge at p).
-std::string local_weight_property(const Configuration& cf, const Context& ctx) {
-  return check_weight_property(cf.points, ctx.omega0);
+/// P_i^2 <= omega0^2 |p_i - p_j|^2 within the configuration (N(p) <= every edge at p), exact, with
+/// the ratio max P_i^2 / (omega0^2 |p_i - p_j|^2) (1 where a weight sits at its cap).
+StepOutcome local_weight_property(const Configuration& cf, const Context& ctx) {
+  const auto& p = cf.points;
+  const Exact w2 = ctx.omega0 * ctx.omega0;
+  StepOutcome o{Verdict::held, -kInf};
+  for (size_t i = 0; i < p.size(); ++i)
+    for (size_t j = 0; j < p.size(); ++j) {
+      if (i == j) continue;
+      const Exact cap = w2 * geometry::squared_distance(p[i].point, p[j].point);
+      if (sgn(p[i].weight) < 0 || p[i].weight > cap) o.verdict = Verdict::violated;
+      o.log10_ratio = std::max(o.log10_ratio, log10_ratio(p[i].weight, cap));
+    }
+  return o;
 }
 
 /// held/log10 ratio of "measured <= K" when only log10 log10 K >= lo is known (K astronomic).
@@ -856,8 +919,7 @@ ClaimCheck claim7() {
   c.sample = [](Rng& rng, const Context& ctx) { return pick(registry_data(ctx.rho0, ctx.omega0).c7, rng); };
   c.check_hypotheses = [](const Configuration& cf, const Context&) { return no_study(cf); };
   c.evaluate = [](const Configuration& cf, const Context& ctx, std::vector<StepOutcome>& out) {
-    out[0] = identity_outcome(local_weight_property(cf, ctx).empty());
-    out[0].log10_ratio = 0;
+    out[0] = local_weight_property(cf, ctx);
     auto os = geometry::orthosphere(cf.points[0], cf.points[1], cf.points[2], cf.points[3]);
     if (!os) return;
     const Exact l2 = shortest_edge2(cf.points);
@@ -907,28 +969,25 @@ ClaimCheck claim9() {
                 "Del S^2: angle qpu < eta0 implies c9 |p - q| <= |p - u|, c9 = (1 - omega0)/2";
   c.hypotheses = kStudy + "; at every p and every ordered pair of different triangulations, the two distinct "
                           "edges pq, pu with the smallest angle";
-  c.steps = {{"angle_vs_eta0", "log10 sin(angle qpu) vs log10 eta0 (ratio reported; n/a: the angle is never small)",
+  c.steps = {{"angle_vs_eta0",
+              "eta0 <= angle qpu: the hypothesis angle qpu < eta0 fails (ratio eta0 / sin(angle qpu), eta0 if obtuse; "
+              "n/a where the hypothesis holds)",
               StepKind::inequality, StepRole::step},
-             {"as_printed", "angle qpu < eta0  =>  (1 - omega0)/2 |p - q| <= |p - u|", StepKind::inequality,
-              StepRole::conclusion}};
+             {"as_printed", "angle qpu < eta0  =>  (1 - omega0)/2 |p - q| <= |p - u| (n/a where angle qpu >= eta0)",
+              StepKind::inequality, StepRole::conclusion}};
   c.sample = [](Rng& rng, const Context& ctx) { return pick(registry_data(ctx.rho0, ctx.omega0).c9, rng); };
   c.check_hypotheses = [](const Configuration& cf, const Context&) { return no_study(cf); };
   c.evaluate = [](const Configuration& cf, const Context& ctx, std::vector<StepOutcome>& out) {
     const RegistryData& d = registry_data(ctx.rho0, ctx.omega0);
-    const EPoint a = cf.points[1].point - cf.points[0].point, b = cf.points[2].point - cf.points[0].point;
-    const Exact a2 = geometry::squared_norm(a), b2 = geometry::squared_norm(b);
-    const Exact sin2 = geometry::squared_norm(geometry::cross(a, b)) / (a2 * b2);
-    const bool acute = sgn(geometry::dot(a, b)) > 0;
-    // angle >= eta0 is certain when the angle is obtuse or sin(angle) > 10 eta0_hi (eta0 < 1e-800).
-    const double log10_sin = 0.5 * log10_abs(sin2);
-    out[0] = {Verdict::held, log10_sin - d.hi_log10_eta0};
-    if (!acute || log10_sin > d.hi_log10_eta0 + 1) {
-      out[1] = {Verdict::not_applicable, -kInf};
-      return;
+    const Claim9Pair r = decide_claim9_pair(EPoint(cf.points[1].point - cf.points[0].point),
+                                            EPoint(cf.points[2].point - cf.points[0].point), ctx.omega0,
+                                            d.lo_log10_eta0, d.hi_log10_eta0);
+    switch (r.hypothesis) {
+      case Claim9Pair::Hypothesis::missed: out[0] = {Verdict::held, r.log10_eta0_over_sin}; break;
+      case Claim9Pair::Hypothesis::undecided: out[0] = {Verdict::undecided, r.log10_eta0_over_sin}; break;
+      case Claim9Pair::Hypothesis::met: out[0] = {Verdict::not_applicable, -kInf}; break;
     }
-    // Small angle (never met): decide the ratio exactly, (1 - omega0)^2 a2 <= 4 b2.
-    const Exact c = (1 - ctx.omega0) * (1 - ctx.omega0);
-    out[1] = {le(Exact(c * a2), Exact(4 * b2)), log10_ratio_from_squares(Exact(c * a2), Exact(4 * b2))};
+    out[1] = {r.conclusion, r.log10_ratio};
   };
   return c;
 }
@@ -947,6 +1006,8 @@ ClaimCheck claim10or11(int number) {
               nu ? "longest / shortest edge of G at p <= nu0 (log10 log10 nu0 ~ 1668 at rho0 = 1)"
                  : "deg_G(p) <= delta0",
               StepKind::inequality, StepRole::conclusion}};
+  // G ⊂ K, so nu(p, G) <= nu(p, K) and deg_G(p) <= deg_K(p): a violation here is one of K, holding is not.
+  c.approximation = kGraphApproximation;
   c.sample = [](Rng& rng, const Context& ctx) { return pick(registry_data(ctx.rho0, ctx.omega0).c10, rng); };
   c.check_hypotheses = [](const Configuration& cf, const Context&) {
     if (!no_study(cf).empty()) return no_study(cf);
@@ -980,11 +1041,23 @@ ClaimCheck sliver_theorem() {
              {"as_printed", "sigma0 < sigma (reported as log10(sigma0 / sigma))", StepKind::inequality,
               StepRole::conclusion}};
   c.sample = [](Rng& rng, const Context& ctx) { return pick(registry_data(ctx.rho0, ctx.omega0).c15, rng); };
+  // The theorem's mechanism is the weight assignment; without it (all weights 0, Del S itself) sigma0 is
+  // also beaten: the check cannot discriminate (issue 15), and says so.
+  c.baseline = Baseline{kTheoremBaseline,
+                        [](Rng& rng, const Context& ctx) {
+                          return pick(registry_data(ctx.rho0, ctx.omega0).c15_delaunay, rng);
+                        },
+                        "sigma",
+                        [](const Configuration& cf) {
+                          std::array<EPoint, 4> t;
+                          for (int k = 0; k < 4; ++k) t[k] = cf.points[k].point;
+                          return std::sqrt(sigma2(t).get_d());
+                        },
+                        true};
   c.check_hypotheses = [](const Configuration& cf, const Context&) { return no_study(cf); };
   c.evaluate = [](const Configuration& cf, const Context& ctx, std::vector<StepOutcome>& out) {
     const RegistryData& d = registry_data(ctx.rho0, ctx.omega0);
-    out[0] = identity_outcome(local_weight_property(cf, ctx).empty());
-    out[0].log10_ratio = 0;
+    out[0] = local_weight_property(cf, ctx);
     std::array<EPoint, 4> t;
     for (int i = 0; i < 4; ++i) t[i] = cf.points[i].point;
     const Exact s2 = sigma2(t);

@@ -15,6 +15,8 @@
 
 #include <cstdint>
 #include <functional>
+#include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -129,15 +131,38 @@ RatioMax measure_claim8(const PeriodicMesh& weighted, bool filtered = true);
 
 // ---- Claim 9: small angle between pq in T1 and pu in T2 implies |p - u| >= c9 |p - q| -------
 
+/// Claim 9 on one pair of edges pq, pu at p, exact (a = q - p, b = u - p): whether its hypothesis
+/// angle qpu < eta0 holds, and where it does, its conclusion (1 - omega0)/2 |p - q| <= |p - u|.
+/// For an acute angle, angle < eta0 <=> sin(angle) < sin(eta0), and eta0 (1 - eta0^2/6) < sin(eta0)
+/// < eta0 (eta0 < 1e-800): decided by log10 sin(angle) against the enclosure [lo, hi] of log10 eta0
+/// with a margin of 1e-6 for the rounding of log10; an obtuse angle exceeds 1 > eta0.
+struct Claim9Pair {
+  enum class Hypothesis { missed, met, undecided };
+  Hypothesis hypothesis = Hypothesis::missed;
+  double log10_eta0_over_sin = 0;  ///< log10(eta0_hi / sin(angle qpu)) (obtuse: log10 eta0_hi)
+  Verdict conclusion = Verdict::not_applicable;  ///< decided where the hypothesis is met
+  double log10_ratio = -std::numeric_limits<double>::infinity();  ///< log10(c9 |p - q| / |p - u|)
+};
+Claim9Pair decide_claim9_pair(const geometry::Vec3<Exact>& a, const geometry::Vec3<Exact>& b, const Exact& omega0,
+                              double lo_log10_eta0, double hi_log10_eta0);
+
 struct Claim9Result {
   long pairs = 0;                     ///< edge pairs (pq in T1, pu in T2, q != u) examined
-  double min_ratio_below[3] = {1, 1, 1};  ///< min |pu|/|pq| among pairs with angle < 1, 5, 10 deg
+  /// The claim itself: pairs meeting its hypothesis angle qpu < eta0 (decided exactly, as
+  /// decide_claim9_pair), those too close to eta0 to decide, and the conclusion on the met ones.
+  long hypothesis_met = 0, hypothesis_undecided = 0, conclusion_violated = 0;
+  double sup_log10_ratio_met = -std::numeric_limits<double>::infinity();  ///< over the met pairs
+  /// Below the hypothesis's scale (exploratory, not the claim): angles under 1, 5, 10 degrees.
   long pairs_below[3] = {0, 0, 0};
-  double smallest_failing_angle = 180;  ///< smallest angle (deg) of a pair with |pu|/|pq| < c9
+  std::optional<double> min_ratio_below[3];  ///< min |pu|/|pq| among them (none: no such pair)
+  std::optional<double> smallest_failing_angle;  ///< smallest angle (deg) of a pair with |pu|/|pq| < c9
+  std::optional<double> smallest_angle;          ///< smallest angle (deg) of any pair
   double c9 = 0;
-  double smallest_angle = 180;  ///< smallest angle (deg) of any pair
 };
-Claim9Result measure_claim9(const std::vector<WeightedTriangulation>& ts, const Exact& omega0);
+/// Over every ordered pair of different triangulations of `ts` (the first one's points), every
+/// pair of distinct edges at a common vertex: angles and ratios in doubles; a pair whose double
+/// angle is not certainly >= eta0 (the error of acos is below 1e-7 rad) is decided exactly.
+Claim9Result measure_claim9(const std::vector<WeightedTriangulation>& ts, const Exact& rho0, const Exact& omega0);
 
 // ---- Claims 10, 11: length variation and degree in G, an under-approximation of K ----------
 
@@ -177,6 +202,7 @@ struct PigeonholeStats {
 };
 struct SliverTheoremResult {
   Exact min_sigma2_delaunay = -1, min_sigma2_exuded = -1;  ///< min sigma^2 over cells
+  long cells_delaunay = 0, cells_exuded = 0;
   std::vector<PigeonholeStats> pigeonhole;
 };
 /// min sigma before and after exudation; per vertex, the subintervals (lifetimes of star cells
@@ -197,6 +223,12 @@ struct PaperConstants {
       log10_neg_log10_sigma0;
 };
 PaperConstants paper_constants(const Exact& rho0, const Exact& omega0);
+
+/// The Sliver Theorem's baseline (issue 15): its conclusion min sigma > sigma0 checked on the
+/// triangulation without the theorem's mechanism (the weight assignment).
+inline const std::string kTheoremBaseline = "the unweighted Delaunay triangulation (Del S, all weights 0)";
+/// Claims 10-11 are measured on G ⊂ K: nu(p, G) <= nu(p, K) and deg_G(p) <= deg_K(p).
+inline const Approximation kGraphApproximation{Approximation::Side::lower_bound, "G ⊂ K"};
 
 /// Claims 6-11 and the Sliver Theorem (number 15) as registry rows.
 void append_triangulation_claims(std::vector<ClaimCheck>& out);
