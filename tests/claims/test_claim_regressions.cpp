@@ -153,7 +153,7 @@ TEST_CASE("status words of a short seeded run of every claim", "[claims][status]
   std::vector<Context> grid;
   for (const char* r : {"3/4", "1", "2"})
     for (const char* w : {"1/10", "3/10", "9/20"}) grid.push_back(make_context(Exact(r), Exact(w)));
-  const std::map<int, std::string> expected{{1, "identity_verified"}, {2, "held"},       {3, "held_loose"},
+  const std::map<int, std::string> expected{{1, "identity_verified"}, {2, "held_tight"}, {3, "held_loose"},
                                             {4, "held_loose"},        {5, "held_loose"}, {12, "violated"},
                                             {13, "identity_verified"}, {14, "violated"}};
   for (const auto& [n, status] : expected) {
@@ -162,7 +162,7 @@ TEST_CASE("status words of a short seeded run of every claim", "[claims][status]
     const long samples = (n == 12 || n == 14) ? 250 : 60;
     const ClaimRun run = run_claim(*c, grid, samples, seed, /*shrink=*/false);
     INFO("Claim " << n);
-    CHECK(claim_status(*c, run) == status);
+    CHECK(to_string(claim_status(*c, run).status) == status);
     CHECK(run.samples > 0);
     for (size_t s = 0; s < c->steps.size(); ++s) {
       INFO("step " << c->steps[s].id);

@@ -19,6 +19,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <map>
 #include <set>
 
 using namespace sliverkit::claims;
@@ -257,27 +258,110 @@ TEST_CASE("Sliver Theorem: min sigma after exudation, pigeonhole from the trajec
   CHECK(count == static_cast<long>(tr.lifetimes.size()));
 }
 
-TEST_CASE("registry rows 6-11 and 15 run, 6-8 10 11 15 hold, 9 is vacuous", "[claims_triangulation][registry]") {
+TEST_CASE("registry rows 6-11 and 15 run: 6-8 held_loose, 9 not_exercised, 10-11 bound_only, 15 vacuous",
+          "[claims_triangulation][registry][status]") {
   const Context ctx = make_context(Exact(2), Exact(9, 20));
-  for (int n : {6, 7, 8, 10, 11, 15}) {
+  const std::map<int, Status> expected{{6, Status::held_loose}, {7, Status::held_loose}, {8, Status::held_loose},
+                                       {10, Status::bound_only}, {11, Status::bound_only}, {15, Status::vacuous}};
+  for (const auto& [n, status] : expected) {
     const ClaimCheck* c = find_claim_check(n);
     REQUIRE(c != nullptr);
     const ClaimRun run = run_claim(*c, {ctx}, 30, 1, false);
-    INFO("Claim " << n);
+    const ClaimStatus st = claim_status(*c, run);
+    INFO("Claim " << n << ": " << st.text());
     CHECK(run.samples == 30);
     CHECK(claim_violations(*c, run) == 0);
-    CHECK(claim_status(*c, run) == "held_loose");
+    CHECK(st.status == status);
   }
-  // Claim 9: no pair of edges ever has an angle near eta0 (~1e-6026 at rho0 = 2): the
-  // implication is vacuous, every sample not applicable.
+  // Claims 10-11 say which way the bound goes.
+  CHECK_THAT(claim_status(*find_claim_check(10), run_claim(*find_claim_check(10), {ctx}, 30, 1, false)).text(),
+             Catch::StartsWith("bound_only (lower bound: G ⊂ K"));
+  // The Sliver Theorem: its conclusion is also met by Del S (all weights 0), which the status names.
+  const ClaimCheck* th = find_claim_check(15);
+  const ClaimRun trun = run_claim(*th, {ctx}, 30, 1, false);
+  CHECK(trun.baseline_samples == 30);
+  CHECK(trun.baseline_conclusions.held == 30);
+  CHECK_THAT(claim_status(*th, trun).text(), Catch::Contains("also met by " + kTheoremBaseline));
+  CHECK_THAT(claim_status(*th, trun).text(), Catch::Contains("min sigma"));
+  // Claim 9: no pair of edges ever has an angle near eta0 (~1e-6026 at rho0 = 2): every
+  // sample misses the hypothesis, the conclusion is never evaluated, nothing is measured.
   const ClaimCheck* c9 = find_claim_check(9);
   REQUIRE(c9 != nullptr);
   const ClaimRun run = run_claim(*c9, {ctx}, 30, 1, false);
   CHECK(run.samples == 30);
   CHECK(claim_violations(*c9, run) == 0);
-  CHECK(run.steps[1].held == 0);
-  CHECK(step_status(c9->steps[1], run.steps[1]) == "not_exercised");
-  CHECK(run.steps[0].sup_log10_ratio > 5000);  // log10(sin(min angle) / eta0)
+  CHECK(run.steps[1].evaluated() == 0);
+  CHECK(step_status(*c9, 1, run).status == Status::not_exercised);
+  CHECK(claim_status(*c9, run).status == Status::not_exercised);
+  CHECK(run.steps[0].held == 30);                 // eta0 <= angle qpu on every sample
+  CHECK(run.steps[0].sup_log10_ratio < -5000);   // log10(eta0 / sin(angle)): by 5000 orders of magnitude
+}
+
+TEST_CASE("Claim 9 on one pair, exact: hypothesis met (conclusion held / violated), undecided, missed",
+          "[claims_triangulation][claim9][status]") {
+  const Exact omega0(9, 20);
+  const double lo = -833.3, hi = -833.2;  // an enclosure of log10 eta0 (about -833.24 at rho0 = 1)
+  mpz_class tiny = 1;
+  mpz_class ten = 10;
+  mpz_pow_ui(tiny.get_mpz_t(), ten.get_mpz_t(), 900);  // 10^900
+  const Exact eps(mpz_class(1), tiny);                   // 10^-900: sin(angle) ~ 1e-900 < eta0
+  const Vec3<Exact> a{1, 0, 0};
+  const auto same = decide_claim9_pair(a, Vec3<Exact>{1, eps, 0}, omega0, lo, hi);
+  CHECK(same.hypothesis == Claim9Pair::Hypothesis::met);
+  CHECK(same.conclusion == Verdict::held);
+  const auto shorter = decide_claim9_pair(a, Vec3<Exact>{Exact(1, 10), eps, 0}, omega0, lo, hi);  // |pu|/|pq| = 0.1 < c9
+  CHECK(shorter.hypothesis == Claim9Pair::Hypothesis::met);
+  CHECK(shorter.conclusion == Verdict::violated);
+  mpz_class near = 1;
+  mpz_pow_ui(near.get_mpz_t(), ten.get_mpz_t(), 835);
+  // sin(angle) ~ 5.6e-834 = 10^-833.25, inside the enclosure: whether angle < eta0 is not decided.
+  const auto between = decide_claim9_pair(a, Vec3<Exact>{1, Exact(mpz_class(56), near), 0}, omega0, lo, hi);
+  CHECK(between.hypothesis == Claim9Pair::Hypothesis::undecided);
+  CHECK(between.conclusion == Verdict::undecided);
+  CHECK(decide_claim9_pair(a, Vec3<Exact>{1, 1, 0}, omega0, lo, hi).hypothesis == Claim9Pair::Hypothesis::missed);
+  CHECK(decide_claim9_pair(a, Vec3<Exact>{-1, eps, 0}, omega0, lo, hi).hypothesis == Claim9Pair::Hypothesis::missed);
+}
+
+TEST_CASE("EMPIRICAL.md statuses on a real study: 9 not_exercised with no sentinel, 15 vacuous, 10-11 bound_only",
+          "[claims_triangulation][empirical][status]") {
+  const auto& s = tiny_study();
+  EmpiricalOptions o;
+  o.claim6_samples = 1;
+  const StudySummary sum = summarise_study(s, o);
+  INFO("Claim 9: " << empirical_status(sum, 9).text() << "; Theorem: " << empirical_status(sum, 15).text());
+  CHECK(sum.c9.pairs > 0);
+  CHECK(sum.c9.hypothesis_met == 0);
+  CHECK(empirical_status(sum, 9).status == Status::not_exercised);
+  CHECK(empirical_status(sum, 15).status == Status::vacuous);
+  CHECK_THAT(empirical_status(sum, 15).text(), Catch::Contains(kTheoremBaseline));
+  CHECK(empirical_status(sum, 10).status == Status::bound_only);
+  CHECK(empirical_status(sum, 11).status == Status::bound_only);
+  for (int n : {6, 7, 8}) CHECK(empirical_status(sum, n).status == Status::held_loose);
+  // A pair that meets the hypothesis and fails the conclusion makes Claim 9 violated.
+  StudySummary met = sum;
+  met.c9.hypothesis_met = 2;
+  met.c9.conclusion_violated = 1;
+  met.c9.sup_log10_ratio_met = 0.3;
+  CHECK(empirical_status(met, 9).status == Status::violated);
+  // The markdown: the Claim 9 row has no ratio and no gap, and no sentinel anywhere.
+  EmpiricalOptions small;
+  small.configs = {{Exact(2), Exact(9, 20)}};
+  small.n = 300;
+  small.random_assignments = 1;
+  small.claim6_samples = 1;
+  small.plots = false;
+  small.seed = s.options.seed;
+  const std::string md = empirical_report(small).markdown;
+  const auto at = md.find("| 9 pairs with angle qpu < eta0 (the hypothesis): 0 of ");
+  REQUIRE(at != std::string::npos);
+  const std::string row = md.substr(at, md.find('\n', at) - at);
+  INFO(row);
+  CHECK_THAT(row, Catch::Contains("| - | log10 eta0"));
+  CHECK_THAT(row, Catch::Contains("| - | not_exercised (no sample met the hypothesis"));
+  CHECK_THAT(md, !Catch::Contains("1.000 / 1.000 / 1.000"));
+  CHECK_THAT(md, !Catch::Contains("180.00"));
+  CHECK_THAT(md, Catch::Contains("held_tight if measured / paper constant >= 0.999"));
+  CHECK_THAT(md, Catch::Contains("| vacuous (also met by " + kTheoremBaseline));
 }
 
 namespace {
