@@ -30,7 +30,7 @@ expect_error "both --claim and --all" --claim 2 --all
 expect_error "malformed rho0" --claim 2 --rho0 abc
 expect_error "iterations 0" --claim 2 --search --iterations 0
 
-# JSON: every claim of issue 6 with the five keys.
+# JSON: every claim of issue 6 with the five keys; the statuses of issue 15.
 "$bin" claims --all --samples 20 --json >"$tmp/all.json" || { echo "FAIL: --all --json exit $?"; fail=1; }
 python3 - "$tmp/all.json" <<'EOF' || fail=1
 import json, sys
@@ -50,7 +50,31 @@ for n, c in claims.items():
 for n in (1, 13):
     if claims[n]["status"] != "identity_verified":
         print("FAIL: claim", n, "status", claims[n]["status"]); sys.exit(1)
+# The verdict vocabulary (issue 15, src/claims/status.hpp), its threshold stated.
+words = {"violated", "undecided", "not_exercised", "vacuous", "bound_only", "held_tight", "held_loose",
+         "identity_verified"}
+for n, c in claims.items():
+    if c["status"] not in words or any(s["status"] not in words for s in c["steps"]):
+        print("FAIL: claim", n, "has a status outside the vocabulary:", c["status"]); sys.exit(1)
+if d.get("tight_ratio") != 0.999:
+    print("FAIL: tight_ratio not stated:", d.get("tight_ratio")); sys.exit(1)
+want = {2: "held_tight", 9: "not_exercised", 10: "bound_only", 11: "bound_only", 15: "vacuous"}
+for n, w in want.items():
+    if claims[n]["status"] != w:
+        print("FAIL: claim", n, "status", claims[n]["status"], "expected", w); sys.exit(1)
+# Not exercised: no ratio (no sentinel 0 or 1).
+if claims[9]["sup_ratio"] is not None or claims[9]["steps"][1]["sup_ratio"] is not None:
+    print("FAIL: claim 9 prints a ratio although not exercised"); sys.exit(1)
+if not claims[10]["status_detail"].startswith("lower bound: G ⊂ K"):
+    print("FAIL: claim 10 does not say which way the bound goes:", claims[10]["status_detail"]); sys.exit(1)
+b = claims[15].get("baseline", {})
+if "unweighted Delaunay" not in b.get("name", "") or b.get("violations") != 0 or b.get("held", 0) <= 0:
+    print("FAIL: the Sliver Theorem's baseline is not reported:", b); sys.exit(1)
+if "also met by the unweighted Delaunay triangulation" not in claims[15]["status_detail"]:
+    print("FAIL: vacuous does not name the baseline:", claims[15]["status_detail"]); sys.exit(1)
 EOF
+grep -q "^statuses: held_tight if sup LHS/RHS >= 0.999" <("$bin" claims --claim 2 --samples 10) ||
+  { echo "FAIL: the text output does not state the tightness threshold"; fail=1; }
 
 # Determinism: checks and search, text and JSON.
 "$bin" claims --claim 4 --samples 50 --seed 7 >"$tmp/a" && "$bin" claims --claim 4 --samples 50 --seed 7 >"$tmp/b"
@@ -84,7 +108,8 @@ for png in nu-cdf-rho2-omega0.45.png degree-rho2-omega0.45.png growth-rho2-omega
   cmp -s "$tmp/pl1/$png" "$tmp/pl2/$png" || { echo "FAIL: $png differs between runs"; fail=1; }
   grep -qF "(pl/$png)" "$tmp/emp1.md" || { echo "FAIL: $png not linked from the markdown"; fail=1; }
 done
-for want in '^| claim ' '^| 6 max N(z)/N(x)' '^| 11 max degree' '^### How good is G' '^| nu(p, G), full G' \
+for want in '^| claim .* | status |$' '^| 9 pairs with angle qpu < eta0 .* | - | not_exercised' '| vacuous (also met by' \
+            '| bound_only (lower bound: G ⊂ K' '^| 6 max N(z)/N(x)' '^| 11 max degree' '^### How good is G' '^| nu(p, G), full G' \
             '^| +random-2 ' '^| +trajectories '; do
   grep -q -- "$want" "$tmp/emp1.md" || { echo "FAIL: --empirical output lacks $want"; fail=1; }
 done
