@@ -66,12 +66,13 @@ ClaimStatus decide_status(const Tally& t, bool identity, const Approximation& a)
     return {Status::not_exercised,
             "no sample met the hypothesis: " + std::to_string(t.not_applicable) + " not applicable"};
   if (a.side == Side::lower_bound)
-    return {Status::bound_only, "lower bound: " + a.what + "; held on " + of_samples(t.held, n) + ", " + sup_text(t.sup_log10_ratio),
-            true};
-  if (identity) return {Status::identity_verified, "LHS = RHS on " + of_samples(t.held, n), true};
+    return {Status::bound_only,
+            "lower bound: " + a.what + "; held on " + of_samples(t.held, n) + ", " + sup_text(t.sup_log10_ratio), true,
+            t.sup_log10_ratio};
+  if (identity) return {Status::identity_verified, "LHS = RHS on " + of_samples(t.held, n), true, t.sup_log10_ratio};
   if (t.sup_log10_ratio >= tight_log10())
-    return {Status::held_tight, sup_text(t.sup_log10_ratio) + " >= " + threshold_text(), true};
-  return {Status::held_loose, sup_text(t.sup_log10_ratio) + " < " + threshold_text(), true};
+    return {Status::held_tight, sup_text(t.sup_log10_ratio) + " >= " + threshold_text(), true, t.sup_log10_ratio};
+  return {Status::held_loose, sup_text(t.sup_log10_ratio) + " < " + threshold_text(), true, t.sup_log10_ratio};
 }
 
 ClaimStatus combine_statuses(const std::vector<ClaimStatus>& cs, const std::vector<std::string>& ids) {
@@ -87,13 +88,15 @@ ClaimStatus combine_statuses(const std::vector<ClaimStatus>& cs, const std::vect
   bool all_identity = true;
   for (const auto& c : cs) all_identity = all_identity && c.status == Status::identity_verified;
   if (all_identity) return named(0);
-  for (Status first : {Status::held_tight, Status::identity_verified, Status::held_loose})
+  for (Status first : {Status::held_tight, Status::identity_verified, Status::held_loose}) {
+    size_t best = cs.size();
     for (size_t i = 0; i < cs.size(); ++i)
-      if (cs[i].status == first) {
-        ClaimStatus s = named(i);
-        s.status = first == Status::held_loose ? Status::held_loose : Status::held_tight;
-        return s;
-      }
+      if (cs[i].status == first && (best == cs.size() || cs[i].sup_log10_ratio > cs[best].sup_log10_ratio)) best = i;
+    if (best == cs.size()) continue;
+    ClaimStatus s = named(best);
+    s.status = first == Status::held_loose ? Status::held_loose : Status::held_tight;
+    return s;
+  }
   return named(0);
 }
 
@@ -103,7 +106,7 @@ ClaimStatus apply_baseline(ClaimStatus s, const std::string& name, const Tally& 
     return {Status::vacuous,
             "also met by " + name + " on all " + std::to_string(b.held) + " of its samples" +
                 (extreme.empty() ? "" : ", " + extreme) + "; without the baseline: " + to_string(s.status),
-            true};
+            true, s.sup_log10_ratio};
   }
   const std::string how = b.violated > 0 ? "discriminates: " + name + " fails it on " +
                                               std::to_string(b.violated) + " of " + std::to_string(b.evaluated()) +

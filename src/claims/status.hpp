@@ -63,6 +63,8 @@ struct ClaimStatus {
   /// Every decided sample held (held_*, identity_verified, vacuous, and bound_only on an
   /// under-approximation; not bound_only from a violation on an over-approximation).
   bool held = false;
+  /// The tally's sup LHS/RHS (log10) where it decided the status, else -inf.
+  double sup_log10_ratio = -std::numeric_limits<double>::infinity();
   /// "word (detail)".
   std::string text() const;
 };
@@ -75,7 +77,7 @@ ClaimStatus decide_status(const Tally& t, bool identity, const Approximation& ap
 /// The status of a claim from those of its conclusions (`ids` name them in the details when
 /// there are several): the first of violated, undecided, not_exercised, vacuous, bound_only
 /// found; else identity_verified if every conclusion is one, held_tight if one is tight or an
-/// identity, else held_loose.  Empty: not_exercised.
+/// identity, else held_loose (the detail of the conclusion closest to tight).  Empty: not_exercised.
 ClaimStatus combine_statuses(const std::vector<ClaimStatus>& conclusions, const std::vector<std::string>& ids);
 
 /// A check that held is vacuous if its conclusions also held on every sample of a baseline

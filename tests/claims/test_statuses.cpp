@@ -178,3 +178,13 @@ TEST_CASE("status combination and tallies of maxima", "[claims][status]") {
   CHECK(to_string(Status::held_tight) == "held_tight");
   CHECK(to_string(Status::bound_only) == "bound_only");
 }
+
+TEST_CASE("held_loose names the conclusion closest to tight", "[claims][status]") {
+  Tally a, b;
+  a.held = b.held = 3;
+  a.sup_log10_ratio = -0.5;
+  b.sup_log10_ratio = -0.1;
+  const ClaimStatus s = combine_statuses({decide_status(a, false), decide_status(b, false)}, {"lower", "upper"});
+  CHECK(s.status == Status::held_loose);
+  CHECK_THAT(s.detail, Catch::StartsWith("upper: sup LHS/RHS 0.7943282 < 0.999"));
+}
