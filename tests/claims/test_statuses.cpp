@@ -103,21 +103,20 @@ TEST_CASE("every status is reachable through the runner", "[claims][status]") {
     CHECK(r.steps[0].not_applicable == 400);
     CHECK_THAT(s.text(), !Catch::Contains("LHS/RHS"));
   }
-  SECTION("bound_only: held on an under-approximation (lower bound), says which way") {
-    ClaimCheck c = toy_check({0, 500});
-    c.approximation = {Approximation::Side::lower_bound, "G ⊂ K"};
-    const ClaimStatus s = claim_status(c, run(c, seed));
-    CHECK(s.status == Status::bound_only);
-    CHECK_THAT(s.text(), Catch::StartsWith("bound_only (lower bound: G ⊂ K"));
-    CHECK(s.held);
-  }
-  SECTION("bound_only: violated on an over-approximation is not a violation of the claim") {
-    ClaimCheck c = toy_check({1001, 2000});
-    c.approximation = {Approximation::Side::upper_bound, "a superset"};
-    const ClaimStatus s = claim_status(c, run(c, seed));
-    CHECK(s.status == Status::bound_only);
-    CHECK_THAT(s.text(), Catch::StartsWith("bound_only (upper bound: a superset"));
-    CHECK(!s.held);
+  SECTION("bound_only: held on an under-approximation, or violated on an over-approximation; says which way") {
+    // Only a violation of a lower bound, or an upper bound that holds, would speak for the claim.
+    const auto bound_only = [&](const Toy& t, const Approximation& a, const std::string& prefix, bool held) {
+      ClaimCheck c = toy_check(t);
+      c.approximation = a;
+      const ClaimStatus s = claim_status(c, run(c, seed));
+      INFO(s.text());
+      CHECK(s.status == Status::bound_only);
+      CHECK_THAT(s.text(), Catch::StartsWith(prefix));
+      CHECK(s.held == held);
+    };
+    bound_only({0, 500}, {Approximation::Side::lower_bound, "G ⊂ K"}, "bound_only (lower bound: G ⊂ K", true);
+    bound_only({1001, 2000}, {Approximation::Side::upper_bound, "a superset"}, "bound_only (upper bound: a superset",
+               false);
   }
   SECTION("vacuous: a baseline without the mechanism meets the conclusion too; named with its extreme") {
     ClaimCheck c = toy_check({0, 500});
