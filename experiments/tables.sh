@@ -34,6 +34,7 @@ done
 source "$here/scripts/provenance.sh"
 if [ "$out_md" = "$here/experiments/TABLES.md" ]; then  # the committed report: from a clean tree only
   provenance_require_clean "$0" "$here/experiments/datasets.sh" "$here/experiments/make_datasets.cpp"
+  provenance_require_binary "$build/sliverkit"
 fi
 since() { awk -v a="$1" -v b="$(date +%s.%N)" -v f="$2" 'BEGIN { printf f, b - a }'; }
 start=$(date +%s.%N)

@@ -15,9 +15,7 @@ bin=$build/sliverkit
 [ -x "$bin" ] || { echo "regenerate-empirical: $bin not built (run scripts/bootstrap.sh)" >&2; exit 2; }
 source "$here/scripts/provenance.sh"
 provenance_require_clean "$0"
-case "$("$bin" --version)" in *"($(git -C "$here" rev-parse --short HEAD))"*) ;;
-  *) echo "regenerate-empirical: $bin is not built at HEAD ($("$bin" --version)): rebuild first" >&2; exit 2 ;;
-esac
+provenance_require_binary "$bin"
 n=${SLIVERKIT_TABLE_N:-10000}
 trend=${SLIVERKIT_TREND-1000,30000}
 out=$here/proofs/EMPIRICAL.md

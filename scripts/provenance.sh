@@ -6,6 +6,8 @@
 #                                        report is made from a clean tree; set
 #                                        SLIVERKIT_ALLOW_DIRTY=1 for a trial run, and the
 #                                        stamp then says "-dirty")
+#   provenance_require_binary BIN        exit 2 unless BIN was built from this checkout's code
+#                                        (the "code HASH" of its --version)
 #   provenance_code SCRIPT...            the stamp's hash (short), "-dirty" appended if so
 #   provenance_line SCRIPT...            the report's line: "Code revision `HASH` (the last
 #                                        commit to src/, CMakeLists.txt, cmake/ and SCRIPT...)."
@@ -32,6 +34,14 @@ provenance_require_clean() {
     echo "$(basename "$0"): the code producing this report has uncommitted changes (git status -- src CMakeLists.txt cmake $*); commit first, or set SLIVERKIT_ALLOW_DIRTY=1 for a trial run" >&2
     exit 2
   fi
+}
+provenance_require_binary() {  # BIN: built from this checkout's code (its --version's "code HASH")
+  local root; root=$(provenance_root)
+  local want; want=$(provenance_code)
+  local have; have=$("$1" --version 2>/dev/null)
+  case "$have" in *", code $want)"*) ;;
+    *) echo "$(basename "$0"): $1 is '$have', not built from the code of this checkout (code $want): rebuild first" >&2; exit 2 ;;
+  esac
 }
 provenance_line() {
   local names; names=$(provenance_paths "$@" | tail -n +4 | paste -sd, - | sed 's/,/, /g')

@@ -25,10 +25,7 @@ bin=$build/sliverkit
 [ -x "$bin" ] || { echo "regenerate.sh: no $bin (run scripts/bootstrap.sh)" >&2; exit 2; }
 provenance_require_clean "$0"
 code=$(provenance_code "$0")
-have=$("$bin" --version)
-case "$have" in *"($(git -C "$here" rev-parse --short HEAD))"*) ;;
-  *) echo "regenerate.sh: $bin is '$have', not built at HEAD $(git -C "$here" rev-parse --short HEAD): rebuild first" >&2; exit 2 ;;
-esac
+provenance_require_binary "$bin"
 for d in "${dirs[@]}"; do
   d=$(realpath -m "$d")
   cmd=$(sed -n 's/^# command sliverkit //p' "$d/sigma0.csv")

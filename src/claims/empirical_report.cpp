@@ -426,7 +426,7 @@ EmpiricalReport empirical_report(const EmpiricalOptions& o) {
       rep.summaries.push_back(summarise_study(st, o));
       if (n == o.n) section(md, rep.summaries.back(), o, rep);
     }
-  if (ns.size() > 1) {
+  if (ns.size() > 1 || !o.trend.empty()) {  // --trend N alone (N = --table-n): the column of N (the canary's)
     md << "\n## How each measured constant changes with n\n\nThe same configurations and seed at every n (|S0| about "
           "n; the uniform set before refinement is chosen by a pilot refinement).\n";
     for (const auto& [rho0, omega0] : o.configs) {

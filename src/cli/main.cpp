@@ -23,7 +23,8 @@ int main(int argc, char** argv) {
   CLI::App app{"sliverkit: exact-arithmetic verification kit for sliver exudation "
                "(Cheng, Dey, Edelsbrunner, Facello, Teng; Edelsbrunner, Guoy)"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", std::string("sliverkit 0.1 (") + SLIVERKIT_GIT_REVISION + ")");
+  app.set_version_flag("--version", std::string("sliverkit 0.1 (") + SLIVERKIT_GIT_REVISION + ", code " +
+                                             SLIVERKIT_CODE_REVISION + ")");
   auto& registry = command_registry();
   std::sort(registry.begin(), registry.end(),
             [](const CommandSpec& a, const CommandSpec& b) { return a.name < b.name; });
