@@ -4,7 +4,8 @@
 # rows of each committed report are re-run at this revision and compared exactly with what is
 # committed (timing columns aside).  A change in src/ that moves a published number fails
 # here until the report is regenerated (the message names the command that regenerates it).
-#   tests/canary/published_rows.py SLIVERKIT [--only NAME]   (NAME: sigma0, constants, empirical, tables)
+#   tests/canary/published_rows.py SLIVERKIT [--only NAME | --skip NAME]   (NAME: sigma0, constants, empirical, tables)
+# CTest runs it twice: published_rows.sh (all but tables, ~40 s) and published_tables.sh (tables, ~65 s CPU).
 # The rows are chosen from the committed data, not listed here: a sweep's smallest run and
 # its median run (by vertex count), the reference point of paper-constants/ and its whole
 # catalog, the |S0| ~ 1000 column of EMPIRICAL.md's trend table at rho0 = 1, the tables of the
@@ -197,9 +198,10 @@ def canary_tables(sk):
 def main():
     sk = os.path.abspath(sys.argv[1])
     only = sys.argv[sys.argv.index("--only") + 1] if "--only" in sys.argv else None
+    skip = sys.argv[sys.argv.index("--skip") + 1] if "--skip" in sys.argv else None
     for name, f in (("sigma0", canary_sigma0), ("constants", canary_constants), ("empirical", canary_empirical),
                     ("tables", canary_tables)):
-        if only in (None, name):
+        if only in (None, name) and name != skip:
             try:
                 f(sk)
             except Exception as e:  # a canary that cannot run is a failure, never a pass
