@@ -119,7 +119,9 @@ def trend_column(md_text, rho0, column):
     block = md_text.split(f"### rho0 = {rho0}, omega0 = 0.45\n", 1)
     if len(block) < 2:
         return None
-    lines = [l for l in block[1].split("\n\n", 2)[1].splitlines() if l.startswith("|")]
+    lines = [l for l in block[1].lstrip("\n").split("\n\n", 1)[0].splitlines() if l.startswith("|")]
+    if len(lines) < 3:
+        return None
     head = [c.strip() for c in lines[0].strip("|").split("|")]
     if column not in head:
         return None
