@@ -71,6 +71,12 @@ std::string quantile_cells(const std::vector<double>& v, const char* f) {
   return out;
 }
 
+/// The start of every plot's gnuplot script: a 900 x 600 PNG titled "<what>, rho0 = R, omega0 = W".
+std::string plot_prologue(const StudySummary& s, const std::string& what) {
+  return "set terminal pngcairo size 900,600 noenhanced\nset output \"plot.png\"\nset title " +
+         io::gnuplot_string(what + ", rho0 = " + dec(s.rho0) + ", omega0 = " + dec(s.omega0));
+}
+
 /// CDF of nu(p, G) (Del S and the full G) as step curves.
 std::string nu_plot(const StudySummary& s) {
   const auto& first = s.growth.stats.front();
@@ -84,9 +90,7 @@ std::string nu_plot(const StudySummary& s) {
     data += "\n\n";
   }
   const std::string script =
-      "set terminal pngcairo size 900,600 noenhanced\nset output \"plot.png\"\n"
-      "set title " + io::gnuplot_string(fmt("Claim 10: CDF of nu(p, G) over the %zu vertices, rho0 = %s, omega0 = %s",
-                                             s.points, dec(s.rho0).c_str(), dec(s.omega0).c_str())) +
+      plot_prologue(s, fmt("Claim 10: CDF of nu(p, G) over the %zu vertices", s.points)) +
       "\nset xlabel \"nu(p, G) = longest / shortest edge of G at p\"\nset ylabel \"fraction of vertices\"\n"
       "set yrange [0:1]\nset grid\nset key bottom right\n"
       "plot \"data.dat\" index 0 using 1:2 with steps lw 2 title \"G = Del S\", "
@@ -106,9 +110,7 @@ std::string degree_plot(const StudySummary& s) {
   std::string data;
   for (const auto& [d, c] : h) data += fmt("%ld %ld %ld\n", d, c.first, c.second);
   const std::string script =
-      "set terminal pngcairo size 900,600 noenhanced\nset output \"plot.png\"\n"
-      "set title " + io::gnuplot_string(fmt("Claim 11: degree of p in G over the %zu vertices, rho0 = %s, omega0 = %s",
-                                             s.points, dec(s.rho0).c_str(), dec(s.omega0).c_str())) +
+      plot_prologue(s, fmt("Claim 11: degree of p in G over the %zu vertices", s.points)) +
       "\nset xlabel \"degree of p in G\"\nset ylabel \"vertices\"\nset grid\nset key top right\n"
       "set style fill solid 0.6\nset boxwidth 0.4\n"
       "plot \"data.dat\" using ($1-0.2):2 with boxes title \"G = Del S\", "
@@ -126,9 +128,7 @@ std::string growth_plot(const StudySummary& s) {
     data += fmt("%d %ld %.6f %ld\n", ++k, g.edges, g.mean_degree, g.max_degree);
   }
   const std::string script =
-      "set terminal pngcairo size 900,600 noenhanced\nset output \"plot.png\"\n"
-      "set title " + io::gnuplot_string(fmt("G = Del S + exuded + k random admissible assignments, rho0 = %s, omega0 = %s",
-                                             dec(s.rho0).c_str(), dec(s.omega0).c_str())) +
+      plot_prologue(s, "G = Del S + exuded + k random admissible assignments") +
       "\nset xlabel \"k (random admissible assignments)\"\nset ylabel \"mean degree of G\"\n"
       "set y2label \"max degree of G\"\nset ytics nomirror\nset y2tics\nset grid\nset key top left\n"
       "plot \"data.dat\" using 1:3 with linespoints lw 2 pt 7 title \"mean degree\", "
