@@ -106,10 +106,10 @@ MainStudy run_main_study(const MainStudyOptions& o) {
     po.exude.check = exudation::Check::cross;
     if (!o.quiet) po.exude.progress = exude_progress_on_stderr();
     po.keep_cells_before = i == 0;
-    // Statistics on CGAL's rebuild from the final weights (which the validation proves equal
-    // to the maintained triangulation), cells kept, for the distributions and the bins.
+    // Statistics of the maintained triangulation (which the validation proves equal to CGAL's
+    // rebuild), cells kept, for the distributions and the bins: the same statistics, in the
+    // same cell order, as `sliverkit exude` reports for the same run (address_independence.sh).
     po.keep_cells_after = true;
-    po.statistics_on_rebuild = true;
     MainStudyRun m;
     m.criterion = s.criterion;
     m.order = s.order;
