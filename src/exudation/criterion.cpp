@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "exudation/criterion.hpp"
 
+#include "geometry/enum_names.hpp"
 #include "geometry/tetra_quality.hpp"
 
 #include <algorithm>
@@ -15,21 +16,27 @@ using geometry::Vec3;
 
 constexpr double kPi = 3.14159265358979323846;
 
-Criterion parse_criterion(const std::string& s) {
-  if (s == "sigma") return Criterion::sigma;
-  if (s == "zeta") return Criterion::zeta;
-  if (s == "sine") return Criterion::sine;
-  throw std::invalid_argument("unknown criterion '" + s + "' (sigma, zeta, sine)");
-}
+namespace {
 
-const char* to_string(Criterion c) {
-  switch (c) {
-    case Criterion::sigma: return "sigma";
-    case Criterion::zeta: return "zeta";
-    case Criterion::sine: return "sine";
-  }
-  return "?";
-}
+/// Each criterion's names: on the command line and in reports, of the quality it orders, of
+/// its score.
+struct CriterionNames {
+  Criterion value;
+  const char* name;
+  const char* quality;
+  const char* score;
+};
+constexpr std::array<CriterionNames, 3> kCriterionNames{{
+    {Criterion::sigma, "sigma", "sigma = V/L^3", "sigma^2"},
+    {Criterion::zeta, "zeta", "min dihedral angle, true (deg)", "-cos(theta)|cos(theta)|"},
+    {Criterion::sine, "sine", "min dihedral angle, folded (deg)", "sin^2(theta)"},
+}};
+
+}  // namespace
+
+Criterion parse_criterion(const std::string& s) { return geometry::parse_name(kCriterionNames, s, "criterion"); }
+
+const char* to_string(Criterion c) { return geometry::name_of(kCriterionNames, c); }
 
 template <class FT>
 FT criterion_score(const std::array<Vec3<FT>, 4>& v, Criterion criterion, bool* flat) {
@@ -135,21 +142,13 @@ double display_quality(const Exact& score, Criterion c) {
 }
 
 const char* quality_name(Criterion c) {
-  switch (c) {
-    case Criterion::sigma: return "sigma = V/L^3";
-    case Criterion::zeta: return "min dihedral angle, true (deg)";
-    case Criterion::sine: return "min dihedral angle, folded (deg)";
-  }
-  return "";
+  const CriterionNames* r = geometry::row_of(kCriterionNames, c);
+  return r ? r->quality : "";
 }
 
 const char* score_name(Criterion c) {
-  switch (c) {
-    case Criterion::sigma: return "sigma^2";
-    case Criterion::zeta: return "-cos(theta)|cos(theta)|";
-    case Criterion::sine: return "sin^2(theta)";
-  }
-  return "";
+  const CriterionNames* r = geometry::row_of(kCriterionNames, c);
+  return r ? r->score : "";
 }
 
 }  // namespace sliverkit::exudation

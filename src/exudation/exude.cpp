@@ -3,6 +3,7 @@
 
 #include "exudation/certified.hpp"
 
+#include "geometry/enum_names.hpp"
 #include "geometry/number.hpp"
 #include "geometry/tetra_quality.hpp"
 
@@ -17,29 +18,19 @@
 
 namespace sliverkit::exudation {
 
-Order parse_order(const std::string& s) {
-  if (s == "input") return Order::input;
-  if (s == "random") return Order::random;
-  if (s == "worst-first") return Order::worst_first;
-  if (s == "worst-cell") return Order::worst_cell;
-  throw std::invalid_argument("unknown order '" + s + "' (input, random, worst-first, worst-cell)");
-}
-const char* to_string(Order o) {
-  switch (o) {
-    case Order::input: return "input";
-    case Order::random: return "random";
-    case Order::worst_first: return "worst-first";
-    case Order::worst_cell: return "worst-cell";
-  }
-  return "?";
-}
-Check parse_check(const std::string& s) {
-  if (s == "exact") return Check::exact;
-  if (s == "cross") return Check::cross;
-  if (s == "none") return Check::none;
-  throw std::invalid_argument("unknown check '" + s + "' (exact, cross, none)");
-}
-const char* to_string(Check c) { return c == Check::exact ? "exact" : c == Check::cross ? "cross" : "none"; }
+namespace {
+
+constexpr std::array<geometry::EnumName<Order>, 4> kOrderNames{{
+    {Order::input, "input"}, {Order::random, "random"}, {Order::worst_first, "worst-first"}, {Order::worst_cell, "worst-cell"}}};
+constexpr std::array<geometry::EnumName<Check>, 3> kCheckNames{{
+    {Check::exact, "exact"}, {Check::cross, "cross"}, {Check::none, "none"}}};
+
+}  // namespace
+
+Order parse_order(const std::string& s) { return geometry::parse_name(kOrderNames, s, "order"); }
+const char* to_string(Order o) { return geometry::name_of(kOrderNames, o); }
+Check parse_check(const std::string& s) { return geometry::parse_name(kCheckNames, s, "check"); }
+const char* to_string(Check c) { return geometry::name_of(kCheckNames, c); }
 
 std::vector<int> schedule(const Mesh& mesh, Order order, std::uint64_t seed, Criterion criterion) {
   const size_t n = mesh.data().points.size();

@@ -3,6 +3,7 @@
 // collinear triangle, coincident points) or, for interval arithmetic, a decision the
 // enclosure cannot certify.  Never a division by zero, never a NaN.
 #pragma once
+#include "geometry/enum_names.hpp"
 #include "geometry/number.hpp"
 
 #include <optional>
@@ -17,14 +18,10 @@ enum class Status {
   uncertain,   ///< interval arithmetic could not decide (ill-conditioned): use the exact path
 };
 
-inline const char* to_string(Status s) {
-  switch (s) {
-    case Status::ok: return "ok";
-    case Status::degenerate: return "degenerate";
-    case Status::uncertain: return "uncertain";
-  }
-  return "?";
-}
+inline constexpr std::array<EnumName<Status>, 3> kStatusNames{{
+    {Status::ok, "ok"}, {Status::degenerate, "degenerate"}, {Status::uncertain, "uncertain"}}};
+
+inline const char* to_string(Status s) { return name_of(kStatusNames, s); }
 
 template <class T>
 class Outcome {

@@ -10,6 +10,7 @@
 //    Two "minimum dihedral" conventions (DESIGN.md): the true minimum angle (experimental
 //    paper, zeta) and min over edges of min(theta, 180 - theta) (CGAL's exuder, "folded").
 #pragma once
+#include "geometry/enum_names.hpp"
 #include "geometry/orthosphere.hpp"
 
 #include <array>
@@ -53,9 +54,11 @@ enum class DihedralConvention {
   folded,      ///< min over edges of min(theta, 180 - theta) (CGAL's exuder)
 };
 
-inline const char* to_string(DihedralConvention c) {
-  return c == DihedralConvention::true_angle ? "true" : "folded";
-}
+/// "true" and "folded" (stats --convention, the statistics' JSON).
+inline constexpr std::array<EnumName<DihedralConvention>, 2> kDihedralConventionNames{{
+    {DihedralConvention::true_angle, "true"}, {DihedralConvention::folded, "folded"}}};
+
+inline const char* to_string(DihedralConvention c) { return name_of(kDihedralConventionNames, c); }
 
 /// Exact comparison of two dihedral angles in a convention; returns the sign of a - b.
 /// Folded angles lie in (0, 90], where sin is increasing: compare sin^2.

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "pointsets/generators.hpp"
 
+#include "geometry/enum_names.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -19,6 +21,9 @@ class Uniform01 {
   std::mt19937_64 rng_;
 };
 
+constexpr std::array<geometry::EnumName<Generator>, 3> kGeneratorNames{{
+    {Generator::uniform, "uniform"}, {Generator::jittered, "jittered"}, {Generator::bcc, "bcc"}}};
+
 double wrap(double x) {
   double w = x - std::floor(x);
   return w >= 1.0 ? 0.0 : w;
@@ -26,21 +31,9 @@ double wrap(double x) {
 
 }  // namespace
 
-Generator parse_generator(const std::string& name) {
-  if (name == "uniform") return Generator::uniform;
-  if (name == "jittered") return Generator::jittered;
-  if (name == "bcc") return Generator::bcc;
-  throw std::invalid_argument("unknown generator '" + name + "' (uniform, jittered, bcc)");
-}
+Generator parse_generator(const std::string& name) { return geometry::parse_name(kGeneratorNames, name, "generator"); }
 
-const char* to_string(Generator g) {
-  switch (g) {
-    case Generator::uniform: return "uniform";
-    case Generator::jittered: return "jittered";
-    case Generator::bcc: return "bcc";
-  }
-  return "?";
-}
+const char* to_string(Generator g) { return geometry::name_of(kGeneratorNames, g); }
 
 std::vector<geometry::Vec3<double>> generate_points(const GeneratorOptions& o) {
   Uniform01 u(o.seed);

@@ -7,21 +7,16 @@
 
 namespace sliverkit::quality {
 
-const char* to_string(ShapeClass c) {
-  switch (c) {
-    case ShapeClass::good: return "good";
-    case ShapeClass::spire: return "spire";
-    case ShapeClass::spear: return "spear";
-    case ShapeClass::spindle: return "spindle";
-    case ShapeClass::spike: return "spike";
-    case ShapeClass::splinter: return "splinter";
-    case ShapeClass::wedge: return "wedge";
-    case ShapeClass::spade: return "spade";
-    case ShapeClass::cap: return "cap";
-    case ShapeClass::sliver: return "sliver";
-  }
-  return "?";
-}
+namespace {
+
+using S = ShapeClass;
+constexpr std::array<geometry::EnumName<S>, kShapeClassCount> kShapeClassNames{{
+    {S::good, "good"},         {S::spire, "spire"}, {S::spear, "spear"}, {S::spindle, "spindle"}, {S::spike, "spike"},
+    {S::splinter, "splinter"}, {S::wedge, "wedge"}, {S::spade, "spade"}, {S::cap, "cap"},         {S::sliver, "sliver"}}};
+
+}  // namespace
+
+const char* to_string(ShapeClass c) { return geometry::name_of(kShapeClassNames, c); }
 
 bool valid_fuzzy_epsilon(double eps) { return eps > 0 && eps < 1.0 / 3.0; }
 
