@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: MIT
 #include "io/mesh_writer.hpp"
 
+#include "io/file_extension.hpp"
+
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <map>
 #include <tuple>
 
@@ -127,12 +128,9 @@ std::string vtu(const PeriodicMesh& mesh, const std::vector<quality::CellMeasure
 }  // namespace
 
 MeshFormat mesh_format_from_path(const std::string& path) {
-  const auto ends = [&](const char* ext) {
-    const size_t n = std::strlen(ext);
-    return path.size() > n && path.compare(path.size() - n, n, ext) == 0;
-  };
-  if (ends(".mesh")) return MeshFormat::medit;
-  if (ends(".vtu")) return MeshFormat::vtu;
+  static constexpr std::array<geometry::EnumName<MeshFormat>, 2> extensions{
+      {{MeshFormat::medit, ".mesh"}, {MeshFormat::vtu, ".vtu"}}};
+  if (const auto format = format_from_extension(extensions, path)) return *format;
   throw MeshFormatError(path + ": unknown mesh file extension (use .mesh or .vtu)");
 }
 

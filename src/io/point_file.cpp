@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "io/point_file.hpp"
 
+#include "io/file_extension.hpp"
+
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -192,12 +194,9 @@ std::vector<geometry::Vec3<double>> parse_xyz(const std::string& text, const std
 }  // namespace
 
 PointFormat point_format_from_path(const std::string& path) {
-  const auto ends = [&](const char* ext) {
-    const size_t n = std::strlen(ext);
-    return path.size() > n && path.compare(path.size() - n, n, ext) == 0;
-  };
-  if (ends(".pts")) return PointFormat::pts;
-  if (ends(".xyz")) return PointFormat::xyz;
+  static constexpr std::array<geometry::EnumName<PointFormat>, 2> extensions{
+      {{PointFormat::pts, ".pts"}, {PointFormat::xyz, ".xyz"}}};
+  if (const auto format = format_from_extension(extensions, path)) return *format;
   throw PointFileError(path + ":0: unknown point file extension (use .pts or .xyz)");
 }
 

@@ -1,0 +1,31 @@
+// SPDX-License-Identifier: MIT
+// A file's format chosen by the extension of its name (point files .pts/.xyz, meshes
+// .mesh/.vtu, plots .png): case-sensitive, and a name that is only the extension ("xyz",
+// ".vtu") has none.  The formats of a kind are one table of {format, ".ext"} rows
+// (geometry/enum_names.hpp), so the extension of a format is written once.
+#pragma once
+#include "geometry/enum_names.hpp"
+
+#include <array>
+#include <cstddef>
+#include <optional>
+#include <string>
+
+namespace sliverkit::io {
+
+/// Does `path` end in `extension` (".png") after at least one other character?
+inline bool has_extension(const std::string& path, const std::string& extension) {
+  const size_t n = extension.size();
+  return path.size() > n && path.compare(path.size() - n, n, extension) == 0;
+}
+
+/// The format of the first row of `extensions` whose extension ends `path`, if any.
+template <class Format, std::size_t N>
+std::optional<Format> format_from_extension(const std::array<geometry::EnumName<Format>, N>& extensions,
+                                            const std::string& path) {
+  for (const auto& e : extensions)
+    if (has_extension(path, e.name)) return e.value;
+  return std::nullopt;
+}
+
+}  // namespace sliverkit::io
