@@ -7,6 +7,7 @@
 #include "claims/claims_report.hpp"
 #include "claims/empirical_report.hpp"
 #include "cli/command.hpp"
+#include "cli/options.hpp"
 #include "constants/parameters.hpp"
 
 #include <filesystem>
@@ -119,9 +120,7 @@ int run_claims(const ClaimsOptions& o) {
   r.timing = o.timing;
   const ClaimsReport report = claims_report(r);
   const std::string result = o.json ? report.json.dump(2) + "\n" : report.text;
-  if (!o.out.empty()) write_file_atomically(o.out, result);
-  std::cout << result;
-  return 0;
+  return print_output(result, o.out);
 }
 
 CommandRegistrar reg{

@@ -34,13 +34,9 @@ struct ExudeCliOptions {
 
 exudation::ExudeOptions exude_options(const ExudeCliOptions& o) {
   exudation::ExudeOptions eo;
-  try {
-    eo.criterion = exudation::parse_criterion(o.criterion);
-    eo.order = exudation::parse_order(o.order);
-    eo.check = exudation::parse_check(o.check);
-  } catch (const std::invalid_argument& e) {
-    throw InputError(e.what());
-  }
+  eo.criterion = named_option(exudation::parse_criterion, o.criterion);
+  eo.order = named_option(exudation::parse_order, o.order);
+  eo.check = named_option(exudation::parse_check, o.check);
   constants::check_omega0(o.omega0, "--omega0");
   eo.omega0 = o.omega0;
   eo.seed = o.source.seed;

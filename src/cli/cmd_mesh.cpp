@@ -3,6 +3,7 @@
 // domain, validated exactly, and its report, table, meshes and figure (Fig. 10) written into
 // --out (studies/mesh_report.hpp).
 #include "cli/command.hpp"
+#include "cli/options.hpp"
 #include "constants/parameters.hpp"
 #include "studies/mesh_report.hpp"
 
@@ -27,13 +28,9 @@ struct MeshCliOptions {
 
 int run_mesh(const MeshCliOptions& o) {
   bounded::PipelineOptions po;
-  try {
-    po.criterion = exudation::parse_criterion(o.criterion);
-    po.order = exudation::parse_order(o.order);
-    po.check = exudation::parse_check(o.check);
-  } catch (const std::invalid_argument& e) {
-    throw InputError(e.what());
-  }
+  po.criterion = named_option(exudation::parse_criterion, o.criterion);
+  po.order = named_option(exudation::parse_order, o.order);
+  po.check = named_option(exudation::parse_check, o.check);
   constants::check_omega0(o.omega0, "--omega0");
   constants::check_rho0(o.ratio, "--ratio");  // the ratio threshold of R is a rho0
   po.ratio = o.ratio;

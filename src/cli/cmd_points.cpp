@@ -2,6 +2,7 @@
 // `sliverkit points`: a seeded periodic point set S0, refined to Ratio Property [rho0],
 // triangulated (CGAL's periodic Delaunay triangulation) and certified exactly.
 #include "cli/command.hpp"
+#include "cli/options.hpp"
 #include "constants/parameters.hpp"
 #include "io/point_file.hpp"
 #include "studies/point_set_report.hpp"
@@ -37,11 +38,7 @@ int run_points(const PointsOptions& o) {
     throw InputError(e.what());
   }
   studies::PointSetStudy study;
-  try {
-    study.generator.generator = pointsets::parse_generator(o.generator);
-  } catch (const std::invalid_argument& e) {
-    throw InputError(e.what());
-  }
+  study.generator.generator = named_option(pointsets::parse_generator, o.generator);
   study.generator.n = o.n;
   study.generator.seed = o.seed;
   study.generator.jitter = o.jitter;

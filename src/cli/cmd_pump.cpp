@@ -25,28 +25,17 @@ struct PumpOptions {
 
 int run_pump(const PumpOptions& o) {
   studies::PumpStudy study;
-  try {
-    study.criterion = exudation::parse_criterion(o.criterion);
-  } catch (const std::invalid_argument& e) {
-    throw InputError(e.what());
-  }
+  study.criterion = named_option(exudation::parse_criterion, o.criterion);
   constants::check_omega0(o.omega0, "--omega0");
   if (o.vertex < 0) throw InputError("--vertex I is required (a vertex index, 0-based)");
   if (!o.source.file.empty() && o.source.n != 0) throw InputError("give either --points FILE or --n N, not both");
-  if (!o.plot.empty() && (o.plot.size() < 5 || o.plot.compare(o.plot.size() - 4, 4, ".png") != 0))
-    throw InputError("--plot: the file name must end in .png, got '" + o.plot + "'");
+  check_plot_option(o.plot);
   study.vertex = o.vertex;
   study.points = o.source;
   study.omega0 = o.omega0;
   const auto r = studies::pump_report(study);
   std::string png;
-  if (!o.plot.empty()) {
-    try {
-      png = io::skyline_png(studies::skyline_plot(r));
-    } catch (const io::PlotError& e) {
-      throw InputError(std::string("--plot: ") + e.what());
-    }
-  }
+  if (!o.plot.empty()) png = plot_option_png([&] { return io::skyline_png(studies::skyline_plot(r)); });
   const std::string text = o.json ? r.dump(2) + "\n" : studies::render_pump_report(r);
   if (!o.plot.empty()) write_file_atomically(o.plot, png);
   std::cout << text;

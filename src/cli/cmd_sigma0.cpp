@@ -18,6 +18,7 @@
 // Deterministic except the three seconds_* columns (the last three of every row) and
 // nothing else; the CSV does not depend on K or J (tests/sigma0/test_sigma0_mpi.sh).
 #include "cli/command.hpp"
+#include "cli/options.hpp"
 #include "constants/parameters.hpp"
 #include "exudation/exude.hpp"
 #include "pointsets/generators.hpp"
@@ -51,14 +52,10 @@ void check_values(const sigma0::Options& o) {
   };
   in_range(o.rho0, "--rho0", constants::check_rho0);
   in_range(o.omega0, "--omega0", constants::check_omega0);
-  try {
-    for (const auto& x : sigma0::parse_list(o.order, "--order")) exudation::parse_order(x);
-    for (const auto& x : sigma0::parse_list(o.criterion, "--criterion")) exudation::parse_criterion(x);
-    exudation::parse_check(o.check);
-    pointsets::parse_generator(o.generator);
-  } catch (const std::invalid_argument& e) {
-    throw InputError(e.what());
-  }
+  for (const auto& x : sigma0::parse_list(o.order, "--order")) named_option(exudation::parse_order, x);
+  for (const auto& x : sigma0::parse_list(o.criterion, "--criterion")) named_option(exudation::parse_criterion, x);
+  named_option(exudation::parse_check, o.check);
+  named_option(pointsets::parse_generator, o.generator);
 }
 
 std::string render(const sigma0::SweepSummary& s, const std::string& out) {

@@ -40,17 +40,12 @@ int run_stats(const StatsOptions& o) {
   if (so.sliver_sigma <= 0) throw InputError("--sliver-sigma must be positive, got " + o.sliver_sigma);
   if (!quality::valid_fuzzy_epsilon(o.fuzzy))
     throw InputError("--fuzzy must lie in (0, 1/3) (the taxonomy's eps), got " + io::format_double(o.fuzzy, "%g"));
-  geometry::DihedralConvention conv;
-  if (o.convention == "true")
-    conv = geometry::DihedralConvention::true_angle;
-  else if (o.convention == "folded")
-    conv = geometry::DihedralConvention::folded;
-  else
-    throw InputError("--convention must be 'true' or 'folded', got '" + o.convention + "'");
+  const auto convention = geometry::value_named(geometry::kDihedralConventionNames, o.convention);
+  if (!convention) throw InputError("--convention must be 'true' or 'folded', got '" + o.convention + "'");
+  const geometry::DihedralConvention conv = *convention;
   // Check output names before the work, so a typo costs nothing.
   const io::MeshFormat mesh_format = mesh_format_option(o.mesh_out);
-  if (!o.plot.empty() && (o.plot.size() < 5 || o.plot.compare(o.plot.size() - 4, 4, ".png") != 0))
-    throw InputError("--plot: the file name must end in .png, got '" + o.plot + "'");
+  check_plot_option(o.plot);
 
   so.fuzzy_epsilon = o.fuzzy;
   so.keep_cells = !o.plot.empty() || !o.mesh_out.empty();
@@ -68,15 +63,11 @@ int run_stats(const StatsOptions& o) {
     text = quality::render_statistics(st, conv) + r.validation_line;
   }
   std::string png, mesh_text;
-  if (!o.plot.empty()) {
-    try {
-      png = io::ratio_angle_plot_png(st.cells, conv,
-                                          o.file + ": " + std::to_string(st.tetrahedra) + " tetrahedra, " +
-                                              std::to_string(st.vertices) + " vertices");
-    } catch (const io::PlotError& e) {
-      throw InputError(std::string("--plot: ") + e.what());
-    }
-  }
+  if (!o.plot.empty())
+    png = plot_option_png([&] {
+      return io::ratio_angle_plot_png(st.cells, conv, o.file + ": " + std::to_string(st.tetrahedra) + " tetrahedra, " +
+                                                          std::to_string(st.vertices) + " vertices");
+    });
   if (!o.mesh_out.empty()) mesh_text = io::format_mesh(r.mesh, st.cells, mesh_format);
   if (!o.plot.empty()) write_file_atomically(o.plot, png);
   if (!o.mesh_out.empty()) write_file_atomically(o.mesh_out, mesh_text);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // `sliverkit tet`: the researcher's calculator for one weighted tetrahedron.
 #include "cli/command.hpp"
+#include "cli/options.hpp"
 #include "io/parse_number.hpp"
 #include "studies/tet_report.hpp"
 
@@ -35,9 +36,7 @@ int run_tet(const TetOptions& o) {
   validate(in, o.allow_any_weight);
   const auto report = tet_report(in);
   const std::string text = o.json ? report.dump(2) + "\n" : render_tet_report(report);
-  if (!o.out.empty()) write_file_atomically(o.out, text);
-  std::cout << text;
-  return 0;
+  return print_output(text, o.out);
 }
 
 CommandRegistrar reg{

@@ -1,12 +1,19 @@
 // SPDX-License-Identifier: MIT
-// Options that several commands declare the same way: the point source
-// (`--points FILE | --n N --rho0 R --seed S --generator G`, studies/point_source.hpp) and the
-// format of a `--mesh` output file, checked before any work so a typo costs nothing.
+// Options that several commands declare or check the same way: the point source
+// (`--points FILE | --n N --rho0 R --seed S --generator G`, studies/point_source.hpp), a name
+// option (criterion, order, check, generator), the format of a `--mesh` output file and the
+// `--plot FILE.png` (both checked before any work, so a typo costs nothing), and the text
+// output printed and, with `--out FILE`, also written.
 #pragma once
 #include "cli/command.hpp"
+#include "io/file_extension.hpp"
+#include "io/gnuplot.hpp"
 #include "io/mesh_writer.hpp"
 #include "studies/point_source.hpp"
 
+#include <functional>
+#include <iostream>
+#include <stdexcept>
 #include <string>
 
 namespace sliverkit::cli {
@@ -28,6 +35,39 @@ inline io::MeshFormat mesh_format_option(const std::string& path) {
   } catch (const io::MeshFormatError& e) {
     throw InputError(std::string("--mesh: ") + e.what());
   }
+}
+
+/// The value of a name option through its parser (exudation::parse_criterion, ...), which
+/// throws std::invalid_argument "unknown <what> '<name>' (<names>)": that is bad input.
+template <class E>
+E named_option(E (*parse)(const std::string&), const std::string& name) {
+  try {
+    return parse(name);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(e.what());
+  }
+}
+
+/// `--plot PATH` (PATH "" when not given): the PNG's name must end in .png.
+inline void check_plot_option(const std::string& path) {
+  if (!path.empty() && !io::has_extension(path, ".png"))
+    throw InputError("--plot: the file name must end in .png, got '" + path + "'");
+}
+
+/// The bytes of the `--plot` PNG drawn by `draw` (gnuplot): its failure is bad input.
+inline std::string plot_option_png(const std::function<std::string()>& draw) {
+  try {
+    return draw();
+  } catch (const io::PlotError& e) {
+    throw InputError(std::string("--plot: ") + e.what());
+  }
+}
+
+/// A command's text output: written to `out` (atomically) unless out is "", then printed.
+inline int print_output(const std::string& text, const std::string& out) {
+  if (!out.empty()) write_file_atomically(out, text);
+  std::cout << text;
+  return 0;
 }
 
 }  // namespace sliverkit::cli
