@@ -8,7 +8,6 @@
 
 #include <array>
 #include <cstddef>
-#include <optional>
 #include <string>
 
 namespace sliverkit::io {
@@ -19,13 +18,18 @@ inline bool has_extension(const std::string& path, const std::string& extension)
   return path.size() > n && path.compare(path.size() - n, n, extension) == 0;
 }
 
-/// The format of the first row of `extensions` whose extension ends `path`, if any.
-template <class Format, std::size_t N>
-std::optional<Format> format_from_extension(const std::array<geometry::EnumName<Format>, N>& extensions,
-                                            const std::string& path) {
-  for (const auto& e : extensions)
-    if (has_extension(path, e.name)) return e.value;
-  return std::nullopt;
+/// The format of the first row of `extensions` whose extension ends `path`; otherwise throws
+/// Error("<where>: unknown <kind> file extension (use .a, .b or .c)"), the extensions in the
+/// table's order (`where` is the path, or "path:0" for errors that name a file and line).
+template <class Error, class Format, std::size_t N>
+Format format_from_extension(const std::array<geometry::EnumName<Format>, N>& extensions, const std::string& path,
+                             const std::string& where, const std::string& kind) {
+  std::string known;
+  for (std::size_t i = 0; i < N; ++i) {
+    if (has_extension(path, extensions[i].name)) return extensions[i].value;
+    known += std::string(i == 0 ? "" : i + 1 == N ? " or " : ", ") + extensions[i].name;
+  }
+  throw Error(where + ": unknown " + kind + " file extension (use " + known + ")");
 }
 
 }  // namespace sliverkit::io

@@ -130,8 +130,7 @@ std::string vtu(const PeriodicMesh& mesh, const std::vector<quality::CellMeasure
 MeshFormat mesh_format_from_path(const std::string& path) {
   static constexpr std::array<geometry::EnumName<MeshFormat>, 2> extensions{
       {{MeshFormat::medit, ".mesh"}, {MeshFormat::vtu, ".vtu"}}};
-  if (const auto format = format_from_extension(extensions, path)) return *format;
-  throw MeshFormatError(path + ": unknown mesh file extension (use .mesh or .vtu)");
+  return format_from_extension<MeshFormatError>(extensions, path, path, "mesh");
 }
 
 std::string format_mesh(const PeriodicMesh& mesh, const std::vector<quality::CellMeasures>& cells,

@@ -196,8 +196,7 @@ std::vector<geometry::Vec3<double>> parse_xyz(const std::string& text, const std
 PointFormat point_format_from_path(const std::string& path) {
   static constexpr std::array<geometry::EnumName<PointFormat>, 2> extensions{
       {{PointFormat::pts, ".pts"}, {PointFormat::xyz, ".xyz"}}};
-  if (const auto format = format_from_extension(extensions, path)) return *format;
-  throw PointFileError(path + ":0: unknown point file extension (use .pts or .xyz)");
+  return format_from_extension<PointFileError>(extensions, path, path + ":0", "point");
 }
 
 std::string format_points(const std::vector<geometry::Vec3<double>>& points, PointFormat format) {
