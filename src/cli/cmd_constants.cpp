@@ -46,24 +46,24 @@ int run(const State& s) {
   return 0;
 }
 
-sliverkit::cli::CommandRegistrar reg{
+void declare_options(CLI::App& sub, State& s) {
+  sub.add_option("--rho0", s.rho0,
+                 "Ratio Property constant: a decimal >= sqrt(6)/4, or a grid start:stop:step (exact decimals)");
+  sub.add_option("--omega0", s.omega0,
+                 "Weight Property constant: a decimal in (0, 1/2), or a grid start:stop:step");
+  sub.add_option("--digits", s.digits, "significant decimal digits of every bound (4..100000)")
+      ->capture_default_str();
+  sub.add_option("--format", s.format, "table, csv, json or markdown")
+      ->check(CLI::IsMember({"table", "csv", "json", "markdown"}))
+      ->capture_default_str();
+  sub.add_option("--output,-o", s.output, "write to this file (atomically) instead of stdout");
+  sub.add_flag("--list", s.list,
+               "print the catalog of constants (name, Claim, formula as printed, dependencies)");
+}
+
+sliverkit::cli::OptionsCommand<State> reg{
     "constants",
     "rigorous MPFR enclosures of every Claim constant of the Sliver Theorem, as functions of rho0 and omega0",
-    [](CLI::App& sub) -> std::function<int()> {
-      auto state = std::make_shared<State>();
-      sub.add_option("--rho0", state->rho0,
-                     "Ratio Property constant: a decimal >= sqrt(6)/4, or a grid start:stop:step (exact decimals)");
-      sub.add_option("--omega0", state->omega0,
-                     "Weight Property constant: a decimal in (0, 1/2), or a grid start:stop:step");
-      sub.add_option("--digits", state->digits, "significant decimal digits of every bound (4..100000)")
-          ->capture_default_str();
-      sub.add_option("--format", state->format, "table, csv, json or markdown")
-          ->check(CLI::IsMember({"table", "csv", "json", "markdown"}))
-          ->capture_default_str();
-      sub.add_option("--output,-o", state->output, "write to this file (atomically) instead of stdout");
-      sub.add_flag("--list", state->list,
-                   "print the catalog of constants (name, Claim, formula as printed, dependencies)");
-      return [state] { return run(*state); };
-    }};
+    declare_options, run};
 
 }  // namespace

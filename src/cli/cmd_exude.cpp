@@ -99,38 +99,38 @@ std::string render(const nlohmann::json& r) {
   return os.str();
 }
 
-CommandRegistrar reg{
-    "exude", "sliver exudation on a periodic point set, every pumping decision certified",
-    [](CLI::App& sub) -> std::function<int()> {
-      auto o = std::make_shared<ExudeCliOptions>();
-      add_point_source_options(sub, o->source, "... refined to Ratio Property [rho0]",
-                               "seed (generation and the random order)");
-      sub.add_option("--omega0", o->omega0, "Weight Property parameter in (0, 1/2)")->capture_default_str();
-      sub.add_option("--criterion", o->criterion, "sigma | zeta | sine")->capture_default_str();
-      sub.add_option("--order", o->order, "input | random | worst-first")->capture_default_str();
-      sub.add_option("--check", o->check, "exact | cross | none")->capture_default_str();
-      sub.add_option("--weights", o->weights_out, "write the final weights (hex floats, bit-exact)");
-      sub.add_option("--mesh", o->mesh_out,
-                     "write the final weighted triangulation as Medit .mesh or VTK .vtu (per-cell sigma, zeta, r/l)");
-      sub.add_option("--report", o->json_out, "write the JSON report to this file");
-      sub.add_option("--passes", o->passes,
-                     "passes over the vertices; 1 = the papers' single pass; more = BEYOND THE PAPERS: "
-                     "re-pump upward from the current weights until a pass changes nothing")
-          ->capture_default_str();
-      sub.add_flag("--polish", o->polish,
-                   "BEYOND THE PAPERS: after the passes, re-pump the vertices of the worst cells over their "
-                   "whole weight range (lower weights too), keeping a re-pump only if it raises that star's "
-                   "minimum (certified): the global minimum never decreases; rounds until it stops rising");
-      sub.add_option("--polish-cells", o->polish_cells, "with --polish: the worst cells each round starts from")
-          ->capture_default_str();
-      sub.add_flag("--json", o->json, "print the JSON report");
-      sub.add_flag("--quiet", o->quiet, "no progress on stderr");
-      return [o] {
-        const auto r = run_exudation(*o);
-        std::cout << (o->json ? r.dump(2) + "\n" : render(r));
-        return 0;
-      };
-    }};
+int run_exude(const ExudeCliOptions& o) {
+  const auto r = run_exudation(o);
+  std::cout << (o.json ? r.dump(2) + "\n" : render(r));
+  return 0;
+}
+
+void declare_options(CLI::App& sub, ExudeCliOptions& o) {
+  add_point_source_options(sub, o.source, "... refined to Ratio Property [rho0]",
+                           "seed (generation and the random order)");
+  add_omega0_option(sub, o.omega0);
+  add_criterion_option(sub, o.criterion);
+  add_order_and_check_options(sub, o.order, o.check);
+  sub.add_option("--weights", o.weights_out, "write the final weights (hex floats, bit-exact)");
+  sub.add_option("--mesh", o.mesh_out,
+                 "write the final weighted triangulation as Medit .mesh or VTK .vtu (per-cell sigma, zeta, r/l)");
+  sub.add_option("--report", o.json_out, "write the JSON report to this file");
+  sub.add_option("--passes", o.passes,
+                 "passes over the vertices; 1 = the papers' single pass; more = BEYOND THE PAPERS: "
+                 "re-pump upward from the current weights until a pass changes nothing")
+      ->capture_default_str();
+  sub.add_flag("--polish", o.polish,
+               "BEYOND THE PAPERS: after the passes, re-pump the vertices of the worst cells over their "
+               "whole weight range (lower weights too), keeping a re-pump only if it raises that star's "
+               "minimum (certified): the global minimum never decreases; rounds until it stops rising");
+  sub.add_option("--polish-cells", o.polish_cells, "with --polish: the worst cells each round starts from")
+      ->capture_default_str();
+  sub.add_flag("--json", o.json, "print the JSON report");
+  add_quiet_flag(sub, o.quiet);
+}
+
+OptionsCommand<ExudeCliOptions> reg{"exude", "sliver exudation on a periodic point set, every pumping decision certified",
+                                    declare_options, run_exude};
 
 }  // namespace
 }  // namespace sliverkit::cli

@@ -57,28 +57,27 @@ int run_mesh(const MeshCliOptions& o) {
   return 0;
 }
 
-CommandRegistrar reg{
+void declare_options(CLI::App& sub, MeshCliOptions& o) {
+  sub.add_option("surface", o.surface, "closed oriented 2-manifold triangle surface (.off .ply .stl .obj)")
+      ->required();
+  sub.add_option("--ratio", o.ratio, "R: refine tetrahedra with r/l above this")->capture_default_str();
+  add_omega0_option(sub, o.omega0, "X: ");
+  add_criterion_option(sub, o.criterion, "X: ");
+  add_order_and_check_options(sub, o.order, o.check, "X: ");
+  sub.add_option("--seed", o.seed, "seed of the random order")->capture_default_str();
+  sub.add_option("--max-splits", o.max_splits, "protection: cap on edge splits (0: 10 x the input's triangles + 1000)")->capture_default_str();
+  sub.add_option("--max-sinks", o.max_sinks, "R: cap on inserted sinks")->capture_default_str();
+  sub.add_option("--out", o.out, "output directory")->capture_default_str();
+  sub.add_flag("--no-figure", o.no_figure, "do not draw slivers.png");
+  sub.add_flag("--json", o.json, "print the JSON report");
+  add_quiet_flag(sub, o.quiet);
+  sub.add_flag("--boundary-aware", o.boundary_aware,
+               "beyond the paper: also exude R with protecting spheres shifted outward (X+)");
+}
+
+OptionsCommand<MeshCliOptions> reg{
     "mesh", "the experimental paper's pipeline B -> I -> R -> X on a bounded domain, validated exactly",
-    [](CLI::App& sub) -> std::function<int()> {
-      auto o = std::make_shared<MeshCliOptions>();
-      sub.add_option("surface", o->surface, "closed oriented 2-manifold triangle surface (.off .ply .stl .obj)")
-          ->required();
-      sub.add_option("--ratio", o->ratio, "R: refine tetrahedra with r/l above this")->capture_default_str();
-      sub.add_option("--omega0", o->omega0, "X: Weight Property parameter in (0, 1/2)")->capture_default_str();
-      sub.add_option("--criterion", o->criterion, "X: zeta | sigma | sine")->capture_default_str();
-      sub.add_option("--order", o->order, "X: input | random | worst-first")->capture_default_str();
-      sub.add_option("--check", o->check, "X: exact | cross | none")->capture_default_str();
-      sub.add_option("--seed", o->seed, "seed of the random order")->capture_default_str();
-      sub.add_option("--max-splits", o->max_splits, "protection: cap on edge splits (0: 10 x the input's triangles + 1000)")->capture_default_str();
-      sub.add_option("--max-sinks", o->max_sinks, "R: cap on inserted sinks")->capture_default_str();
-      sub.add_option("--out", o->out, "output directory")->capture_default_str();
-      sub.add_flag("--no-figure", o->no_figure, "do not draw slivers.png");
-      sub.add_flag("--json", o->json, "print the JSON report");
-      sub.add_flag("--quiet", o->quiet, "no progress on stderr");
-      sub.add_flag("--boundary-aware", o->boundary_aware,
-                   "beyond the paper: also exude R with protecting spheres shifted outward (X+)");
-      return [o] { return run_mesh(*o); };
-    }};
+    declare_options, run_mesh};
 
 }  // namespace
 }  // namespace sliverkit::cli

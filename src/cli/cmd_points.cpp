@@ -51,23 +51,23 @@ int run_points(const PointsOptions& o) {
   return o.rho0 > 0 && !report["refinement"]["reached"].get<bool>() ? 1 : 0;
 }
 
-CommandRegistrar reg{
-    "points", "generate a periodic point set, refine it to Ratio Property [rho0], certify it",
-    [](CLI::App& sub) -> std::function<int()> {
-      auto o = std::make_shared<PointsOptions>();
-      sub.add_option("--n", o->n, "number of initial points")->capture_default_str();
-      sub.add_option("--rho0", o->rho0, "refine until max X/L <= rho0 (>= sqrt(6)/4; 0 = no refinement)");
-      sub.add_option("--generator", o->generator, "uniform | jittered | bcc")->capture_default_str();
-      sub.add_option("--jitter", o->jitter, "lattice generators: displacement / spacing, in [0, 0.5)")
-          ->capture_default_str();
-      sub.add_option("--seed", o->seed, "random seed")->capture_default_str();
-      sub.add_option("--out", o->out, "output point file (.pts exact hex, or .xyz)")->required();
-      sub.add_option("--max-points", o->max_points, "refinement cap on the number of points (0: 50 n + 1000)");
-      sub.add_option("--max-rounds", o->max_rounds, "refinement cap on rounds")->capture_default_str();
-      sub.add_flag("--self-check", o->self_check, "validate the final triangulation exactly");
-      sub.add_flag("--json", o->json, "machine-readable report");
-      return [o] { return run_points(*o); };
-    }};
+void declare_options(CLI::App& sub, PointsOptions& o) {
+  sub.add_option("--n", o.n, "number of initial points")->capture_default_str();
+  sub.add_option("--rho0", o.rho0, "refine until max X/L <= rho0 (>= sqrt(6)/4; 0 = no refinement)");
+  sub.add_option("--generator", o.generator, "uniform | jittered | bcc")->capture_default_str();
+  sub.add_option("--jitter", o.jitter, "lattice generators: displacement / spacing, in [0, 0.5)")
+      ->capture_default_str();
+  sub.add_option("--seed", o.seed, "random seed")->capture_default_str();
+  sub.add_option("--out", o.out, "output point file (.pts exact hex, or .xyz)")->required();
+  sub.add_option("--max-points", o.max_points, "refinement cap on the number of points (0: 50 n + 1000)");
+  sub.add_option("--max-rounds", o.max_rounds, "refinement cap on rounds")->capture_default_str();
+  sub.add_flag("--self-check", o.self_check, "validate the final triangulation exactly");
+  sub.add_flag("--json", o.json, "machine-readable report");
+}
+
+OptionsCommand<PointsOptions> reg{"points",
+                                  "generate a periodic point set, refine it to Ratio Property [rho0], certify it",
+                                  declare_options, run_points};
 
 }  // namespace
 }  // namespace sliverkit::cli

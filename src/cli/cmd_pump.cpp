@@ -42,19 +42,19 @@ int run_pump(const PumpOptions& o) {
   return 0;
 }
 
-CommandRegistrar reg{
+void declare_options(CLI::App& sub, PumpOptions& o) {
+  sub.add_option("--vertex", o.vertex, "index of the vertex to pump (0-based)")->required();
+  add_point_source_options(sub, o.source, "... refined to Ratio Property [rho0] (0: no refinement)",
+                           "seed of the generator");
+  add_omega0_option(sub, o.omega0);
+  add_criterion_option(sub, o.criterion);
+  sub.add_option("--plot", o.plot, "draw the skyline as a step plot (PNG, gnuplot)");
+  sub.add_flag("--json", o.json, "print the trajectory as JSON");
+}
+
+OptionsCommand<PumpOptions> reg{
     "pump", "one vertex's prestar sweep, decided exactly: the skyline, the absorbed cells, the chosen weight (Fig. 12)",
-    [](CLI::App& sub) -> std::function<int()> {
-      auto o = std::make_shared<PumpOptions>();
-      sub.add_option("--vertex", o->vertex, "index of the vertex to pump (0-based)")->required();
-      add_point_source_options(sub, o->source, "... refined to Ratio Property [rho0] (0: no refinement)",
-                               "seed of the generator");
-      sub.add_option("--omega0", o->omega0, "Weight Property parameter in (0, 1/2)")->capture_default_str();
-      sub.add_option("--criterion", o->criterion, "sigma | zeta | sine")->capture_default_str();
-      sub.add_option("--plot", o->plot, "draw the skyline as a step plot (PNG, gnuplot)");
-      sub.add_flag("--json", o->json, "print the trajectory as JSON");
-      return [o] { return run_pump(*o); };
-    }};
+    declare_options, run_pump};
 
 }  // namespace
 }  // namespace sliverkit::cli

@@ -8,6 +8,7 @@
 // built-in weighted sliver.
 #include "sliverkit_revision.h"
 #include "cli/command.hpp"
+#include "cli/options.hpp"
 #include "io/format_number.hpp"
 #include "studies/main_study.hpp"
 #include "studies/tet_report.hpp"
@@ -94,11 +95,11 @@ CommandRegistrar reg{
       o->study.n = kDefaultN;
       auto* n = sub.add_option("--n", o->study.n, "uniform points before refinement")->capture_default_str();
       sub.add_option("--rho0", o->study.rho0, "refine once to Ratio Property [rho0]")->capture_default_str();
-      sub.add_option("--omega0", o->study.omega0, "Weight Property parameter in (0, 1/2)")->capture_default_str();
+      add_omega0_option(sub, o->study.omega0);
       sub.add_option("--seed", o->study.seed, "seed of the points and of the random order")->capture_default_str();
       auto* out = sub.add_option("--out", o->study.out_dir, "report directory")->capture_default_str();
       sub.add_flag("--quick", o->quick, "a small study (n = 100 unless --n is given), for tests");
-      sub.add_flag("--quiet", o->study.quiet, "no progress on stderr");
+      add_quiet_flag(sub, o->study.quiet);
       sub.add_flag("--worked-example", o->worked_example,
                    "instead: the geometry calculator's worked example on a built-in weighted sliver "
                    "(writes DIR/worked-example.{txt,json}; DIR defaults to report)");

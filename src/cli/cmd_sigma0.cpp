@@ -67,45 +67,47 @@ std::string render(const sigma0::SweepSummary& s, const std::string& out) {
          "; written " + s.csv_path + ", " + out + "/summary.json, " + out + "/report.md and the figures\n";
 }
 
-CommandRegistrar reg{
+int run_sigma0(const sigma0::Options& o) {
+  if (!o.report_only.empty()) {
+    sigma0::write_report(o.report_only, sigma0::read_csv(o.report_only + "/sigma0.csv"));
+    std::cout << "sliverkit sigma0: report regenerated from " << o.report_only << "/sigma0.csv\n";
+    return 0;
+  }
+  check_values(o);  // bad input: exit 2 on every rank, before MPI starts
+  const auto summary = sigma0::run_sweep(sigma0::make_plan(o));
+  if (summary.root) std::cout << render(summary, o.out);
+  return 0;
+}
+
+void declare_options(CLI::App& sub, sigma0::Options& o) {
+  sub.add_option("--rho0", o.rho0, "comma list of refinement targets (Ratio Property [rho0])")->capture_default_str();
+  sub.add_option("--omega0", o.omega0, "comma list of Weight Property parameters in (0, 1/2)")->capture_default_str();
+  sub.add_option("--n", o.n, "comma list of initial point counts (before refinement)")->capture_default_str();
+  sub.add_option("--generator", o.generator, "uniform | jittered | bcc")->capture_default_str();
+  sub.add_option("--order", o.order, "comma list of vertex orders: input, random, worst-first")->capture_default_str();
+  sub.add_option("--criterion", o.criterion, "comma list of criteria: sigma, zeta")->capture_default_str();
+  sub.add_option("--seeds", o.seeds, "K seeds per cell: seed-base .. seed-base+K-1")->capture_default_str();
+  sub.add_option("--seed-base", o.seed_base, "first seed")->capture_default_str();
+  sub.add_option("--check", o.check, "exact | cross | none (the pipeline's decision check)")->capture_default_str();
+  sub.add_flag("--pair-n-rho0", o.pair_n_rho0,
+               "zip --n with --rho0 (the i-th n goes with the i-th rho0, for comparable vertex counts) instead of "
+               "the cross product");
+  sub.add_option("--out", o.out, "output directory (sigma0.csv, summary.json, report.md, PNGs)")->capture_default_str();
+  sub.add_option("--report-only", o.report_only,
+                 "regenerate summary.json, report.md and the figures of DIR from DIR/sigma0.csv; no runs");
+  add_quiet_flag(sub, o.quiet);
+  sub.add_option("--jobs", o.jobs,
+                 "local worker processes (per MPI rank); 0: the cores this process may run on, shared by the "
+                 "ranks of a node unless the launcher bound them")
+      ->capture_default_str();
+  sub.add_flag("--resume", o.resume,
+               "keep the finished rows of an existing OUT/sigma0.csv of the same sweep and run only the others");
+}
+
+OptionsCommand<sigma0::Options> reg{
     "sigma0",
     "the empirical sigma0 study (theory paper, Section 8): a sweep over rho0, omega0, n, order, criterion, seeds",
-    [](CLI::App& sub) -> std::function<int()> {
-      auto o = std::make_shared<sigma0::Options>();
-      sub.add_option("--rho0", o->rho0, "comma list of refinement targets (Ratio Property [rho0])")->capture_default_str();
-      sub.add_option("--omega0", o->omega0, "comma list of Weight Property parameters in (0, 1/2)")->capture_default_str();
-      sub.add_option("--n", o->n, "comma list of initial point counts (before refinement)")->capture_default_str();
-      sub.add_option("--generator", o->generator, "uniform | jittered | bcc")->capture_default_str();
-      sub.add_option("--order", o->order, "comma list of vertex orders: input, random, worst-first")->capture_default_str();
-      sub.add_option("--criterion", o->criterion, "comma list of criteria: sigma, zeta")->capture_default_str();
-      sub.add_option("--seeds", o->seeds, "K seeds per cell: seed-base .. seed-base+K-1")->capture_default_str();
-      sub.add_option("--seed-base", o->seed_base, "first seed")->capture_default_str();
-      sub.add_option("--check", o->check, "exact | cross | none (the pipeline's decision check)")->capture_default_str();
-      sub.add_flag("--pair-n-rho0", o->pair_n_rho0,
-                   "zip --n with --rho0 (the i-th n goes with the i-th rho0, for comparable vertex counts) instead of "
-                   "the cross product");
-      sub.add_option("--out", o->out, "output directory (sigma0.csv, summary.json, report.md, PNGs)")->capture_default_str();
-      sub.add_option("--report-only", o->report_only,
-                     "regenerate summary.json, report.md and the figures of DIR from DIR/sigma0.csv; no runs");
-      sub.add_flag("--quiet", o->quiet, "no progress on stderr");
-      sub.add_option("--jobs", o->jobs,
-                     "local worker processes (per MPI rank); 0: the cores this process may run on, shared by the "
-                     "ranks of a node unless the launcher bound them")
-          ->capture_default_str();
-      sub.add_flag("--resume", o->resume,
-                   "keep the finished rows of an existing OUT/sigma0.csv of the same sweep and run only the others");
-      return [o] {
-        if (!o->report_only.empty()) {
-          sigma0::write_report(o->report_only, sigma0::read_csv(o->report_only + "/sigma0.csv"));
-          std::cout << "sliverkit sigma0: report regenerated from " << o->report_only << "/sigma0.csv\n";
-          return 0;
-        }
-        check_values(*o);  // bad input: exit 2 on every rank, before MPI starts
-        const auto summary = sigma0::run_sweep(sigma0::make_plan(*o));
-        if (summary.root) std::cout << render(summary, o->out);
-        return 0;
-      };
-    }};
+    declare_options, run_sigma0};
 
 }  // namespace
 }  // namespace sliverkit::cli

@@ -31,6 +31,7 @@ struct StatsOptions {
 };
 
 int run_stats(const StatsOptions& o) {
+  if (o.rho0 < 0 || std::isnan(o.rho0)) throw InputError("--rho0 must be positive");
   quality::StatisticsOptions so;
   try {
     so.sliver_sigma = io::parse_rational(o.sliver_sigma);
@@ -75,31 +76,28 @@ int run_stats(const StatsOptions& o) {
   return 0;
 }
 
-CommandRegistrar reg{
+void declare_options(CLI::App& sub, StatsOptions& o) {
+  sub.add_option("file", o.file, "point file (.pts or .xyz), points in [0,1)^3")->required();
+  sub.add_flag("--json", o.json, "machine-readable output");
+  sub.add_option("--plot", o.plot, "write the ratio-angle scatter plot (Fig. 3 of the experimental paper) as PNG");
+  sub.add_option("--mesh", o.mesh_out, "write the triangulation as Medit .mesh or VTK .vtu with per-cell fields");
+  sub.add_option("--sliver-sigma", o.sliver_sigma,
+                 "count cells with sigma = V/L^3 below this exact threshold (fraction or decimal)")
+      ->capture_default_str();
+  sub.add_option("--fuzzy", o.fuzzy, "the taxonomy's fuzzy threshold eps, in (0, 1/3)")->capture_default_str();
+  sub.add_option("--convention", o.convention,
+                 "which minimum dihedral angle min_dihedral_deg reports: true (zeta, experimental paper) "
+                 "or folded (min(theta, 180-theta), CGAL's exuder)")
+      ->capture_default_str();
+  sub.add_flag("--self-check,!--no-self-check", o.self_check,
+               "exact validation: prove the triangulation is the periodic Delaunay triangulation "
+               "(on by default; a failure exits 2)");
+  sub.add_option("--rho0", o.rho0, "also certify Ratio Property [rho0] (max r/l <= rho0) exactly");
+}
+
+OptionsCommand<StatsOptions> reg{
     "stats", "quality statistics of the periodic Delaunay triangulation of a point file (both papers' tables)",
-    [](CLI::App& sub) -> std::function<int()> {
-      auto o = std::make_shared<StatsOptions>();
-      sub.add_option("file", o->file, "point file (.pts or .xyz), points in [0,1)^3")->required();
-      sub.add_flag("--json", o->json, "machine-readable output");
-      sub.add_option("--plot", o->plot, "write the ratio-angle scatter plot (Fig. 3 of the experimental paper) as PNG");
-      sub.add_option("--mesh", o->mesh_out, "write the triangulation as Medit .mesh or VTK .vtu with per-cell fields");
-      sub.add_option("--sliver-sigma", o->sliver_sigma,
-                     "count cells with sigma = V/L^3 below this exact threshold (fraction or decimal)")
-          ->capture_default_str();
-      sub.add_option("--fuzzy", o->fuzzy, "the taxonomy's fuzzy threshold eps, in (0, 1/3)")->capture_default_str();
-      sub.add_option("--convention", o->convention,
-                     "which minimum dihedral angle min_dihedral_deg reports: true (zeta, experimental paper) "
-                     "or folded (min(theta, 180-theta), CGAL's exuder)")
-          ->capture_default_str();
-      sub.add_flag("--self-check,!--no-self-check", o->self_check,
-                   "exact validation: prove the triangulation is the periodic Delaunay triangulation "
-                   "(on by default; a failure exits 2)");
-      sub.add_option("--rho0", o->rho0, "also certify Ratio Property [rho0] (max r/l <= rho0) exactly");
-      return [o] {
-        if (o->rho0 < 0 || std::isnan(o->rho0)) throw InputError("--rho0 must be positive");
-        return run_stats(*o);
-      };
-    }};
+    declare_options, run_stats};
 
 }  // namespace
 }  // namespace sliverkit::cli

@@ -3,6 +3,7 @@
 // (studies/tables.hpp): `mesh --boundary-aware` on each data set's surface, in memory, and
 // TABLES.md beside the paper's tables.  experiments/tables.sh builds the data sets and calls it.
 #include "cli/command.hpp"
+#include "cli/options.hpp"
 #include "studies/tables.hpp"
 
 #include "sliverkit_revision.h"
@@ -55,23 +56,23 @@ int run_tables(const TablesCliOptions& o) {
   return 0;
 }
 
-CommandRegistrar reg{
+void declare_options(CLI::App& sub, TablesCliOptions& o) {
+  sub.add_option("names", o.names, "data sets (default: all of the paper's tables)");
+  sub.add_option("--data", o.data, "directory of the surfaces NAME.off (make_datasets build --out)")->required();
+  sub.add_option("--paper", o.paper, "the paper's tables (src/studies/tables_paper.json)")->required();
+  sub.add_flag("--small", o.small, "the small variants NAME_small.off");
+  sub.add_option("--runs", o.runs, "per-run outputs: RUNS/NAME/ (as mesh --out), RUNS/NAME.json")->capture_default_str();
+  sub.add_option("--out", o.out, "TABLES.md to write")->capture_default_str();
+  sub.add_option("--figures", o.figures, "figures NAME.png (default: DIR(out)/tables)");
+  sub.add_option("--datasets-note", o.note, "the last line: how the data sets were built");
+  sub.add_option("--seconds-before", o.seconds_before, "seconds spent before (building the data sets), for the total");
+  sub.add_option("--revision", o.revision, "the revision named in TABLES.md")->capture_default_str();
+  add_quiet_flag(sub, o.quiet);
+}
+
+OptionsCommand<TablesCliOptions> reg{
     "tables", "Tables 1-5 of the experimental paper: mesh --boundary-aware on each data set, TABLES.md beside the paper's",
-    [](CLI::App& sub) -> std::function<int()> {
-      auto o = std::make_shared<TablesCliOptions>();
-      sub.add_option("names", o->names, "data sets (default: all of the paper's tables)");
-      sub.add_option("--data", o->data, "directory of the surfaces NAME.off (make_datasets build --out)")->required();
-      sub.add_option("--paper", o->paper, "the paper's tables (src/studies/tables_paper.json)")->required();
-      sub.add_flag("--small", o->small, "the small variants NAME_small.off");
-      sub.add_option("--runs", o->runs, "per-run outputs: RUNS/NAME/ (as mesh --out), RUNS/NAME.json")->capture_default_str();
-      sub.add_option("--out", o->out, "TABLES.md to write")->capture_default_str();
-      sub.add_option("--figures", o->figures, "figures NAME.png (default: DIR(out)/tables)");
-      sub.add_option("--datasets-note", o->note, "the last line: how the data sets were built");
-      sub.add_option("--seconds-before", o->seconds_before, "seconds spent before (building the data sets), for the total");
-      sub.add_option("--revision", o->revision, "the revision named in TABLES.md")->capture_default_str();
-      sub.add_flag("--quiet", o->quiet, "no progress on stderr");
-      return [o] { return run_tables(*o); };
-    }};
+    declare_options, run_tables};
 
 }  // namespace
 }  // namespace sliverkit::cli

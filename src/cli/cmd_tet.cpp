@@ -39,25 +39,24 @@ int run_tet(const TetOptions& o) {
   return print_output(text, o.out);
 }
 
-CommandRegistrar reg{
-    "tet", "calculator: every exact quantity of one weighted tetrahedron, for each apex",
-    [](CLI::App& sub) -> std::function<int()> {
-      auto o = std::make_shared<TetOptions>();
-      sub.add_option("points", o->points,
-                     "four weighted points x,y,z[,w] (w = P^2, default 0); numbers are exact "
-                     "fractions (1/3) or decimals (0.1 = 1/10)")
-          ->expected(-1);
-      sub.add_option("--other", o->others,
-                     "another weighted point x,y,z[,w] for orthosphere emptiness, W_qrs and N(p)");
-      sub.add_option("--omega0", o->omega0, "Weight Property parameter, in (0, 1/2)")->capture_default_str();
-      sub.add_flag("--json", o->json, "machine-readable output");
-      sub.add_flag("--as-double", o->as_double,
-                   "round every input number to the nearest double first");
-      sub.add_flag("--allow-any-weight", o->allow_any_weight,
-                   "accept negative weights and weights above omega0^2 N(p)^2");
-      sub.add_option("--out", o->out, "also write the report to this file (atomically)");
-      return [o] { return run_tet(*o); };
-    }};
+void declare_options(CLI::App& sub, TetOptions& o) {
+  sub.add_option("points", o.points,
+                 "four weighted points x,y,z[,w] (w = P^2, default 0); numbers are exact "
+                 "fractions (1/3) or decimals (0.1 = 1/10)")
+      ->expected(-1);
+  sub.add_option("--other", o.others,
+                 "another weighted point x,y,z[,w] for orthosphere emptiness, W_qrs and N(p)");
+  sub.add_option("--omega0", o.omega0, "Weight Property parameter, in (0, 1/2)")->capture_default_str();
+  sub.add_flag("--json", o.json, "machine-readable output");
+  sub.add_flag("--as-double", o.as_double,
+               "round every input number to the nearest double first");
+  sub.add_flag("--allow-any-weight", o.allow_any_weight,
+               "accept negative weights and weights above omega0^2 N(p)^2");
+  sub.add_option("--out", o.out, "also write the report to this file (atomically)");
+}
+
+OptionsCommand<TetOptions> reg{"tet", "calculator: every exact quantity of one weighted tetrahedron, for each apex",
+                               declare_options, run_tet};
 
 }  // namespace
 }  // namespace sliverkit::cli

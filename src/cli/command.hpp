@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -32,6 +33,20 @@ struct CommandRegistrar {
   CommandRegistrar(std::string name, std::string summary, CommandSetup setup) {
     command_registry().push_back({std::move(name), std::move(summary), std::move(setup)});
   }
+};
+
+/// The usual subcommand: its options are the fields of one struct O (one per process), which
+/// `declare(sub, o)` binds on `sub`; after parsing, `run(o)` is the command, its return value
+/// the exit code.  (claims and run, whose actions also ask which options were given, register
+/// with a CommandRegistrar of their own.)
+template <class O>
+struct OptionsCommand : CommandRegistrar {
+  OptionsCommand(std::string name, std::string summary, void (*declare)(CLI::App&, O&), int (*run)(const O&))
+      : CommandRegistrar(std::move(name), std::move(summary), [declare, run](CLI::App& sub) -> std::function<int()> {
+          auto o = std::make_shared<O>();
+          declare(sub, *o);
+          return [o, run] { return run(*o); };
+        }) {}
 };
 
 }  // namespace sliverkit::cli

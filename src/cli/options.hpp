@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: MIT
 // Options that several commands declare or check the same way: the point source
-// (`--points FILE | --n N --rho0 R --seed S --generator G`, studies/point_source.hpp), a name
-// option (criterion, order, check, generator), the format of a `--mesh` output file and the
+// (`--points FILE | --n N --rho0 R --seed S --generator G`, studies/point_source.hpp), the
+// pump's and the exudation's parameters (--omega0, --criterion, --order, --check), --quiet, a
+// name option's value (criterion, order, check, generator), the format of a `--mesh` output file and the
 // `--plot FILE.png` (both checked before any work, so a typo costs nothing), and the text
 // output printed and, with `--out FILE`, also written.
 #pragma once
 #include "cli/command.hpp"
+#include "exudation/criterion.hpp"
 #include "io/file_extension.hpp"
 #include "io/gnuplot.hpp"
 #include "io/mesh_writer.hpp"
@@ -26,6 +28,31 @@ inline void add_point_source_options(CLI::App& sub, studies::PointSource& s, con
   sub.add_option("--seed", s.seed, seed_help)->capture_default_str();
   sub.add_option("--generator", s.generator, "uniform | jittered | bcc")->capture_default_str();
 }
+
+/// `--omega0`, the Weight Property parameter of the pump (pump, exude, run; mesh's stage X
+/// with `stage` "X: ").
+inline void add_omega0_option(CLI::App& sub, double& omega0, const std::string& stage = "") {
+  sub.add_option("--omega0", omega0, stage + "Weight Property parameter in (0, 1/2)")->capture_default_str();
+}
+
+/// `--criterion` of the pump (pump, exude; mesh's stage X); the help names the command's
+/// default first, then the others ("zeta | sigma | sine" where zeta is the default).
+inline void add_criterion_option(CLI::App& sub, std::string& criterion, const std::string& stage = "") {
+  std::string help = criterion;
+  for (const auto c : {exudation::Criterion::sigma, exudation::Criterion::zeta, exudation::Criterion::sine})
+    if (criterion != exudation::to_string(c)) help += std::string(" | ") + exudation::to_string(c);
+  sub.add_option("--criterion", criterion, stage + help)->capture_default_str();
+}
+
+/// `--order` and `--check` of the exudation (exude; mesh's stage X).
+inline void add_order_and_check_options(CLI::App& sub, std::string& order, std::string& check,
+                                        const std::string& stage = "") {
+  sub.add_option("--order", order, stage + "input | random | worst-first")->capture_default_str();
+  sub.add_option("--check", check, stage + "exact | cross | none")->capture_default_str();
+}
+
+/// `--quiet`: no progress on stderr.
+inline void add_quiet_flag(CLI::App& sub, bool& quiet) { sub.add_flag("--quiet", quiet, "no progress on stderr"); }
 
 /// The format of `--mesh PATH` (Medit .mesh or VTK .vtu); the default format when PATH is "".
 inline io::MeshFormat mesh_format_option(const std::string& path) {
