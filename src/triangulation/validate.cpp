@@ -45,60 +45,68 @@ struct IntegerMesh {
   }
 };
 
-using ZV = std::array<mpz_class, 3>;
-ZV zsub(const ZV& a, const ZV& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-mpz_class zdet3(const ZV& a, const ZV& b, const ZV& c) {
+/// Vectors of the two number types the tests run in: exact integers (mpz_class) and intervals
+/// (the filter).  Each operation is written out in one order, on which the filter's rounding
+/// depends.
+template <class T>
+using V3 = std::array<T, 3>;
+template <class T>
+V3<T> sub3(const V3<T>& a, const V3<T>& b) {
+  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+}
+template <class T>
+T det3(const V3<T>& a, const V3<T>& b, const V3<T>& c) {
   return a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
          a[2] * (b[0] * c[1] - b[1] * c[0]);
 }
-mpz_class zdot(const ZV& a, const ZV& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+template <class T>
+T dot3(const V3<T>& a, const V3<T>& b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
 
 /// Power test of the facet opposite vertex 0..3 of a cell: sign of pi(z^, e^) where z^ is the
 /// orthosphere of the cell's weighted points and e^ the opposite weighted point.  By the Schur
 /// complement, det[M l; e^T l_e] = det(M) pi with M the rows e_i = x_i - a and
-/// l_i = |e_i|^2 - (w_i - w_a): sign(pi) = sign(D4) sign(det M).
-int power_sign_exact(const IntegerMesh& im, const std::array<std::pair<int, Offset>, 5>& pts) {
-  const ZV a = im.point(pts[0].first, pts[0].second);
-  std::array<ZV, 4> e;
-  std::array<mpz_class, 4> l;
+/// l_i = |e_i|^2 - (w_i - w_a): sign(pi) = sign(D4) sign(det M).  D4 and det M, in T, from
+/// the five points (a = point(0) first) and the weights minus a's (weight_difference(i)).
+template <class T>
+struct PowerDeterminants {
+  T d4, m123;
+};
+template <class T, class Point, class WeightDifference>
+PowerDeterminants<T> power_determinants(const Point& point, const WeightDifference& weight_difference) {
+  const V3<T> a = point(0);
+  std::array<V3<T>, 4> e;
+  std::array<T, 4> l;
   for (int i = 0; i < 4; ++i) {
-    e[i] = zsub(im.point(pts[i + 1].first, pts[i + 1].second), a);
-    l[i] = zdot(e[i], e[i]) - (im.W[pts[i + 1].first] - im.W[pts[0].first]);
+    e[i] = sub3(point(i + 1), a);
+    l[i] = dot3(e[i], e[i]) - weight_difference(i + 1);
   }
-  const mpz_class m123 = zdet3(e[0], e[1], e[2]);
-  const mpz_class d4 = -l[0] * zdet3(e[1], e[2], e[3]) + l[1] * zdet3(e[0], e[2], e[3]) -
-                       l[2] * zdet3(e[0], e[1], e[3]) + l[3] * m123;
-  return sgn(d4) * sgn(m123);
+  const T m123 = det3(e[0], e[1], e[2]);
+  const T d4 = -l[0] * det3(e[1], e[2], e[3]) + l[1] * det3(e[0], e[2], e[3]) -
+               l[2] * det3(e[0], e[1], e[3]) + l[3] * m123;
+  return {d4, m123};
 }
 
-using IV = std::array<Interval, 3>;
-IV isub(const IV& a, const IV& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-Interval idet3(const IV& a, const IV& b, const IV& c) {
-  return a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
-         a[2] * (b[0] * c[1] - b[1] * c[0]);
+/// The power test exactly.
+int power_sign_exact(const IntegerMesh& im, const std::array<std::pair<int, Offset>, 5>& pts) {
+  const auto d = power_determinants<mpz_class>(
+      [&](int i) { return im.point(pts[i].first, pts[i].second); },
+      [&](int i) { return mpz_class(im.W[pts[i].first] - im.W[pts[0].first]); });
+  return sgn(d.d4) * sgn(d.m123);
 }
-Interval idot(const IV& a, const IV& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
-IV ipoint(const PeriodicMesh& m, int v, const Offset& o) {
+V3<Interval> ipoint(const PeriodicMesh& m, int v, const Offset& o) {
   const auto& p = m.points[v];
   return {Interval(p.x) + o[0], Interval(p.y) + o[1], Interval(p.z) + o[2]};
 }
 
 /// The same power test in interval arithmetic: a sign, or 2 (= uncertain).
 int power_sign_filtered(const PeriodicMesh& m, const std::array<std::pair<int, Offset>, 5>& pts) {
-  const IV a = ipoint(m, pts[0].first, pts[0].second);
-  const double wa = m.weights.empty() ? 0.0 : m.weights[pts[0].first];
-  std::array<IV, 4> e;
-  std::array<Interval, 4> l;
-  for (int i = 0; i < 4; ++i) {
-    e[i] = isub(ipoint(m, pts[i + 1].first, pts[i + 1].second), a);
-    const double wi = m.weights.empty() ? 0.0 : m.weights[pts[i + 1].first];
-    l[i] = idot(e[i], e[i]) - (Interval(wi) - Interval(wa));
-  }
-  const Interval m123 = idet3(e[0], e[1], e[2]);
-  const Interval d4 = -l[0] * idet3(e[1], e[2], e[3]) + l[1] * idet3(e[0], e[2], e[3]) -
-                      l[2] * idet3(e[0], e[1], e[3]) + l[3] * m123;
-  const Sign s1 = sign_of(d4), s2 = sign_of(m123);
+  const auto weight = [&](int i) { return m.weights.empty() ? 0.0 : m.weights[pts[i].first]; };
+  const auto d = power_determinants<Interval>([&](int i) { return ipoint(m, pts[i].first, pts[i].second); },
+                                              [&](int i) { return Interval(weight(i)) - Interval(weight(0)); });
+  const Sign s1 = sign_of(d.d4), s2 = sign_of(d.m123);
   if (s1 == Sign::uncertain || s2 == Sign::uncertain) return 2;
   return geometry::to_int(s1) * geometry::to_int(s2);
 }
@@ -185,10 +193,9 @@ ValidationReport validate(const PeriodicMesh& mesh, const std::vector<std::array
   std::vector<char> is_vertex(mesh.points.size(), 0);
   for (size_t ci = 0; ci < mesh.cells.size(); ++ci) {
     const auto& c = mesh.cells[ci];
-    const ZV p0 = im.point(c.vertex[0], c.offset[0]);
-    const mpz_class det = zdet3(zsub(im.point(c.vertex[1], c.offset[1]), p0),
-                                zsub(im.point(c.vertex[2], c.offset[2]), p0),
-                                zsub(im.point(c.vertex[3], c.offset[3]), p0));
+    const V3<mpz_class> p0 = im.point(c.vertex[0], c.offset[0]);
+    const mpz_class det = det3(sub3(im.point(c.vertex[1], c.offset[1]), p0), sub3(im.point(c.vertex[2], c.offset[2]), p0),
+                               sub3(im.point(c.vertex[3], c.offset[3]), p0));
     if (sgn(det) <= 0) {
       ++r.non_positive_cells;
       note("cell " + std::to_string(ci) + " is not positively oriented");
@@ -199,7 +206,8 @@ ValidationReport validate(const PeriodicMesh& mesh, const std::vector<std::array
   mpz_class expected = 6 * im.unit_offset * im.unit_offset * im.unit_offset;
   if (walls) {  // 6 times the volume enclosed by the boundary: sum of det(a, b, c)
     expected = 0;
-    for (const auto& t : *walls) expected += zdet3(im.point(t[0], {0, 0, 0}), im.point(t[1], {0, 0, 0}), im.point(t[2], {0, 0, 0}));
+    for (const auto& t : *walls)
+      expected += det3(im.point(t[0], {0, 0, 0}), im.point(t[1], {0, 0, 0}), im.point(t[2], {0, 0, 0}));
   }
   r.volume_is_one = volume6 == expected;
   if (!r.volume_is_one)
