@@ -5,6 +5,7 @@
 #include "io/mesh_writer.hpp"
 #include "io/point_file.hpp"
 #include "io/sliver_figure.hpp"
+#include "studies/report_json.hpp"
 
 #include <sstream>
 
@@ -14,26 +15,16 @@ namespace {
 using bounded::PipelineResult;
 
 nlohmann::json validation_json(const bounded::StageValidation& v) {
-  return {{"ok", v.ok()},
-          {"cells", v.regular.cells},
-          {"facets_tested", v.regular.facets},
-          {"non_regular_facets", v.regular.non_regular_facets},
-          {"cospherical_facets", v.regular.cospherical_facets},
-          {"non_positive_cells", v.regular.non_positive_cells},
-          {"adjacency_errors", v.regular.adjacency_errors},
-          {"volume_equals_enclosed", v.regular.volume_is_one},
-          {"missing_vertices", v.regular.missing_vertices},
-          {"boundary_triangles", v.conformity.triangles},
-          {"boundary_triangles_certified", v.conformity.certified},
-          {"certified_by_equator_sphere", v.conformity.at_equator},
-          {"certified_with_ties", v.conformity.tied},
-          {"first_problem", v.regular.first_problem}};
-}
-
-nlohmann::json mismatch_log(const std::vector<exudation::MismatchRecord>& log) {
-  nlohmann::json a = nlohmann::json::array();
-  for (const auto& m : log) a.push_back({{"vertex", m.vertex}, {"kind", m.kind}, {"detail", m.detail}});
-  return a;
+  nlohmann::json j = validation_counts_json(v.regular);
+  j.update({{"ok", v.ok()},
+            {"facets_tested", v.regular.facets},
+            {"volume_equals_enclosed", v.regular.volume_is_one},
+            {"first_problem", v.regular.first_problem},
+            {"boundary_triangles", v.conformity.triangles},
+            {"boundary_triangles_certified", v.conformity.certified},
+            {"certified_by_equator_sphere", v.conformity.at_equator},
+            {"certified_with_ties", v.conformity.tied}});
+  return j;
 }
 
 nlohmann::json stage_json(const bounded::BoundedMesh& m, const bounded::StageStatistics& s,
@@ -121,12 +112,8 @@ nlohmann::json mesh_report(const std::string& surface, const bounded::PipelineOp
           {"decisions", c.total()},
           {"mismatches", c.mismatches()},
           {"exact_invariant_violations", c.exact_invariant_violations},
-          {"decision_counters", {{"pops", c.pops}, {"pop_mismatches", c.pop_mismatches},
-                                 {"invariant_checks", c.invariant_checks}, {"invariant_violations", c.invariant_violations},
-                                 {"argmax", c.argmax}, {"argmax_mismatches", c.argmax_mismatches},
-                                 {"inside", c.inside}, {"inside_mismatches", c.inside_mismatches},
-                                 {"limit", c.limit}, {"limit_mismatches", c.limit_mismatches}}},
-          {"mismatch_log", mismatch_log(r.exude.log)},
+          {"decision_counters", decision_counters_json(c)},
+          {"mismatch_log", mismatch_log_json(r.exude.log)},
           {"X_plus", r.X_plus ? x_plus_json(*r.X_plus) : json(nullptr)},
           {"ok", r.ok()},
           {"seconds_total", r.seconds_total}};

@@ -2,6 +2,7 @@
 #include "studies/periodic_run.hpp"
 
 #include "io/atomic_file.hpp"
+#include "studies/report_json.hpp"
 #include "triangulation/periodic_triangulation.hpp"
 
 #include <algorithm>
@@ -106,18 +107,9 @@ nlohmann::json exude_report(const PeriodicRun& run, const nlohmann::json& input)
   const auto& c = res.counters;
   r["decisions"] = c.total();
   r["mismatches"] = c.mismatches();
-  r["decision_counters"] = {{"pops", c.pops},
-                            {"pop_mismatches", c.pop_mismatches},
-                            {"invariant_checks", c.invariant_checks},
-                            {"invariant_violations", c.invariant_violations},
-                            {"argmax", c.argmax},
-                            {"argmax_mismatches", c.argmax_mismatches},
-                            {"inside", c.inside},
-                            {"inside_mismatches", c.inside_mismatches},
-                            {"limit", c.limit},
-                            {"limit_mismatches", c.limit_mismatches},
-                            {"exact_invariant_violations", c.exact_invariant_violations}};
-  for (const auto& m : res.log) r["mismatch_log"].push_back({{"vertex", m.vertex}, {"kind", m.kind}, {"detail", m.detail}});
+  r["decision_counters"] = decision_counters_json(c);
+  r["decision_counters"]["exact_invariant_violations"] = c.exact_invariant_violations;
+  if (!res.log.empty()) r["mismatch_log"] = mismatch_log_json(res.log);
   r["passes"] = eo.passes;
   r["passes_run"] = res.passes_run;
   r["changed_per_pass"] = res.changed_per_pass;

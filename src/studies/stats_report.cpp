@@ -4,6 +4,7 @@
 #include "io/atomic_file.hpp"
 #include "io/format_number.hpp"
 #include "io/point_file.hpp"
+#include "studies/report_json.hpp"
 #include "triangulation/periodic_triangulation.hpp"
 #include "triangulation/validate.hpp"
 
@@ -18,19 +19,14 @@ using io::InputError;
 /// stays deterministic.
 nlohmann::json validation_json(const triangulation::ValidationReport& v,
                                const triangulation::RadiusEdgeCertificate* rc, double rho0) {
-  nlohmann::json j = {{"ok", v.ok},
-                      {"delaunay_exact", v.ok},
-                      {"cells", v.cells},
-                      {"facets", v.facets},
-                      {"non_regular_facets", v.non_regular_facets},
-                      {"cospherical_facets", v.cospherical_facets},
-                      {"non_positive_cells", v.non_positive_cells},
-                      {"adjacency_errors", v.adjacency_errors},
-                      {"missing_vertices", v.missing_vertices},
-                      {"volume_is_one", v.volume_is_one},
-                      {"filter_failures", v.filter_failures},
-                      {"problem", v.first_problem},
-                      {"ratio_property", nullptr}};
+  nlohmann::json j = validation_counts_json(v);
+  j.update({{"ok", v.ok},
+            {"delaunay_exact", v.ok},
+            {"facets", v.facets},
+            {"volume_is_one", v.volume_is_one},
+            {"filter_failures", v.filter_failures},
+            {"problem", v.first_problem},
+            {"ratio_property", nullptr}});
   if (rc) {
     const bool ok = rc->violating.empty();
     j["ratio_property"] = {{"rho0", rho0},
