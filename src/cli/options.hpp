@@ -2,9 +2,9 @@
 // Options that several commands declare or check the same way: the point source
 // (`--points FILE | --n N --rho0 R --seed S --generator G`, studies/point_source.hpp), the
 // pump's and the exudation's parameters (--omega0, --criterion, --order, --check), --quiet, a
-// name option's value (criterion, order, check, generator), the format of a `--mesh` output file and the
-// `--plot FILE.png` (both checked before any work, so a typo costs nothing), and the text
-// output printed and, with `--out FILE`, also written.
+// name option's value (criterion, order, check, generator), the format of a `--mesh` output
+// file and the `--plot FILE.png` (both checked before any work, so a typo costs nothing), and
+// the text output, printed and, with `--out FILE`, also written.
 #pragma once
 #include "cli/command.hpp"
 #include "exudation/criterion.hpp"
