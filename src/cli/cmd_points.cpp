@@ -2,6 +2,7 @@
 // `sliverkit points`: a seeded periodic point set S0, refined to Ratio Property [rho0],
 // triangulated (CGAL's periodic Delaunay triangulation) and certified exactly.
 #include "cli/command.hpp"
+#include "cli/options.hpp"
 #include "constants/parameters.hpp"
 #include "io/point_file.hpp"
 #include "studies/point_set_report.hpp"
@@ -37,11 +38,7 @@ int run_points(const PointsOptions& o) {
     throw InputError(e.what());
   }
   studies::PointSetStudy study;
-  try {
-    study.generator.generator = pointsets::parse_generator(o.generator);
-  } catch (const std::invalid_argument& e) {
-    throw InputError(e.what());
-  }
+  study.generator.generator = named_option(pointsets::parse_generator, o.generator);
   study.generator.n = o.n;
   study.generator.seed = o.seed;
   study.generator.jitter = o.jitter;
@@ -54,23 +51,23 @@ int run_points(const PointsOptions& o) {
   return o.rho0 > 0 && !report["refinement"]["reached"].get<bool>() ? 1 : 0;
 }
 
-CommandRegistrar reg{
-    "points", "generate a periodic point set, refine it to Ratio Property [rho0], certify it",
-    [](CLI::App& sub) -> std::function<int()> {
-      auto o = std::make_shared<PointsOptions>();
-      sub.add_option("--n", o->n, "number of initial points")->capture_default_str();
-      sub.add_option("--rho0", o->rho0, "refine until max X/L <= rho0 (>= sqrt(6)/4; 0 = no refinement)");
-      sub.add_option("--generator", o->generator, "uniform | jittered | bcc")->capture_default_str();
-      sub.add_option("--jitter", o->jitter, "lattice generators: displacement / spacing, in [0, 0.5)")
-          ->capture_default_str();
-      sub.add_option("--seed", o->seed, "random seed")->capture_default_str();
-      sub.add_option("--out", o->out, "output point file (.pts exact hex, or .xyz)")->required();
-      sub.add_option("--max-points", o->max_points, "refinement cap on the number of points (0: 50 n + 1000)");
-      sub.add_option("--max-rounds", o->max_rounds, "refinement cap on rounds")->capture_default_str();
-      sub.add_flag("--self-check", o->self_check, "validate the final triangulation exactly");
-      sub.add_flag("--json", o->json, "machine-readable report");
-      return [o] { return run_points(*o); };
-    }};
+void declare_options(CLI::App& sub, PointsOptions& o) {
+  sub.add_option("--n", o.n, "number of initial points")->capture_default_str();
+  sub.add_option("--rho0", o.rho0, "refine until max X/L <= rho0 (>= sqrt(6)/4; 0 = no refinement)");
+  sub.add_option("--generator", o.generator, "uniform | jittered | bcc")->capture_default_str();
+  sub.add_option("--jitter", o.jitter, "lattice generators: displacement / spacing, in [0, 0.5)")
+      ->capture_default_str();
+  sub.add_option("--seed", o.seed, "random seed")->capture_default_str();
+  sub.add_option("--out", o.out, "output point file (.pts exact hex, or .xyz)")->required();
+  sub.add_option("--max-points", o.max_points, "refinement cap on the number of points (0: 50 n + 1000)");
+  sub.add_option("--max-rounds", o.max_rounds, "refinement cap on rounds")->capture_default_str();
+  sub.add_flag("--self-check", o.self_check, "validate the final triangulation exactly");
+  sub.add_flag("--json", o.json, "machine-readable report");
+}
+
+OptionsCommand<PointsOptions> reg{"points",
+                                  "generate a periodic point set, refine it to Ratio Property [rho0], certify it",
+                                  declare_options, run_points};
 
 }  // namespace
 }  // namespace sliverkit::cli

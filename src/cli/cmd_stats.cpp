@@ -31,6 +31,7 @@ struct StatsOptions {
 };
 
 int run_stats(const StatsOptions& o) {
+  if (o.rho0 < 0 || std::isnan(o.rho0)) throw InputError("--rho0 must be positive");
   quality::StatisticsOptions so;
   try {
     so.sliver_sigma = io::parse_rational(o.sliver_sigma);
@@ -40,17 +41,12 @@ int run_stats(const StatsOptions& o) {
   if (so.sliver_sigma <= 0) throw InputError("--sliver-sigma must be positive, got " + o.sliver_sigma);
   if (!quality::valid_fuzzy_epsilon(o.fuzzy))
     throw InputError("--fuzzy must lie in (0, 1/3) (the taxonomy's eps), got " + io::format_double(o.fuzzy, "%g"));
-  geometry::DihedralConvention conv;
-  if (o.convention == "true")
-    conv = geometry::DihedralConvention::true_angle;
-  else if (o.convention == "folded")
-    conv = geometry::DihedralConvention::folded;
-  else
-    throw InputError("--convention must be 'true' or 'folded', got '" + o.convention + "'");
+  const auto convention = geometry::value_named(geometry::kDihedralConventionNames, o.convention);
+  if (!convention) throw InputError("--convention must be 'true' or 'folded', got '" + o.convention + "'");
+  const geometry::DihedralConvention conv = *convention;
   // Check output names before the work, so a typo costs nothing.
   const io::MeshFormat mesh_format = mesh_format_option(o.mesh_out);
-  if (!o.plot.empty() && (o.plot.size() < 5 || o.plot.compare(o.plot.size() - 4, 4, ".png") != 0))
-    throw InputError("--plot: the file name must end in .png, got '" + o.plot + "'");
+  check_plot_option(o.plot);
 
   so.fuzzy_epsilon = o.fuzzy;
   so.keep_cells = !o.plot.empty() || !o.mesh_out.empty();
@@ -68,15 +64,11 @@ int run_stats(const StatsOptions& o) {
     text = quality::render_statistics(st, conv) + r.validation_line;
   }
   std::string png, mesh_text;
-  if (!o.plot.empty()) {
-    try {
-      png = io::ratio_angle_plot_png(st.cells, conv,
-                                          o.file + ": " + std::to_string(st.tetrahedra) + " tetrahedra, " +
-                                              std::to_string(st.vertices) + " vertices");
-    } catch (const io::PlotError& e) {
-      throw InputError(std::string("--plot: ") + e.what());
-    }
-  }
+  if (!o.plot.empty())
+    png = plot_option_png([&] {
+      return io::ratio_angle_plot_png(st.cells, conv, o.file + ": " + std::to_string(st.tetrahedra) + " tetrahedra, " +
+                                                          std::to_string(st.vertices) + " vertices");
+    });
   if (!o.mesh_out.empty()) mesh_text = io::format_mesh(r.mesh, st.cells, mesh_format);
   if (!o.plot.empty()) write_file_atomically(o.plot, png);
   if (!o.mesh_out.empty()) write_file_atomically(o.mesh_out, mesh_text);
@@ -84,31 +76,28 @@ int run_stats(const StatsOptions& o) {
   return 0;
 }
 
-CommandRegistrar reg{
+void declare_options(CLI::App& sub, StatsOptions& o) {
+  sub.add_option("file", o.file, "point file (.pts or .xyz), points in [0,1)^3")->required();
+  sub.add_flag("--json", o.json, "machine-readable output");
+  sub.add_option("--plot", o.plot, "write the ratio-angle scatter plot (Fig. 3 of the experimental paper) as PNG");
+  sub.add_option("--mesh", o.mesh_out, "write the triangulation as Medit .mesh or VTK .vtu with per-cell fields");
+  sub.add_option("--sliver-sigma", o.sliver_sigma,
+                 "count cells with sigma = V/L^3 below this exact threshold (fraction or decimal)")
+      ->capture_default_str();
+  sub.add_option("--fuzzy", o.fuzzy, "the taxonomy's fuzzy threshold eps, in (0, 1/3)")->capture_default_str();
+  sub.add_option("--convention", o.convention,
+                 "which minimum dihedral angle min_dihedral_deg reports: true (zeta, experimental paper) "
+                 "or folded (min(theta, 180-theta), CGAL's exuder)")
+      ->capture_default_str();
+  sub.add_flag("--self-check,!--no-self-check", o.self_check,
+               "exact validation: prove the triangulation is the periodic Delaunay triangulation "
+               "(on by default; a failure exits 2)");
+  sub.add_option("--rho0", o.rho0, "also certify Ratio Property [rho0] (max r/l <= rho0) exactly");
+}
+
+OptionsCommand<StatsOptions> reg{
     "stats", "quality statistics of the periodic Delaunay triangulation of a point file (both papers' tables)",
-    [](CLI::App& sub) -> std::function<int()> {
-      auto o = std::make_shared<StatsOptions>();
-      sub.add_option("file", o->file, "point file (.pts or .xyz), points in [0,1)^3")->required();
-      sub.add_flag("--json", o->json, "machine-readable output");
-      sub.add_option("--plot", o->plot, "write the ratio-angle scatter plot (Fig. 3 of the experimental paper) as PNG");
-      sub.add_option("--mesh", o->mesh_out, "write the triangulation as Medit .mesh or VTK .vtu with per-cell fields");
-      sub.add_option("--sliver-sigma", o->sliver_sigma,
-                     "count cells with sigma = V/L^3 below this exact threshold (fraction or decimal)")
-          ->capture_default_str();
-      sub.add_option("--fuzzy", o->fuzzy, "the taxonomy's fuzzy threshold eps, in (0, 1/3)")->capture_default_str();
-      sub.add_option("--convention", o->convention,
-                     "which minimum dihedral angle min_dihedral_deg reports: true (zeta, experimental paper) "
-                     "or folded (min(theta, 180-theta), CGAL's exuder)")
-          ->capture_default_str();
-      sub.add_flag("--self-check,!--no-self-check", o->self_check,
-                   "exact validation: prove the triangulation is the periodic Delaunay triangulation "
-                   "(on by default; a failure exits 2)");
-      sub.add_option("--rho0", o->rho0, "also certify Ratio Property [rho0] (max r/l <= rho0) exactly");
-      return [o] {
-        if (o->rho0 < 0 || std::isnan(o->rho0)) throw InputError("--rho0 must be positive");
-        return run_stats(*o);
-      };
-    }};
+    declare_options, run_stats};
 
 }  // namespace
 }  // namespace sliverkit::cli
