@@ -15,9 +15,19 @@ set -u
 root=$(cd "$(dirname "$0")/../.." && pwd)
 cd "$root"
 fail=0
-if ! git rev-parse --git-dir >/dev/null 2>&1 || [ "$(git rev-parse --is-shallow-repository)" = true ]; then
-  echo "FAIL - provenance needs the repository's history (a full clone)"
+if ! git rev-parse --git-dir >/dev/null 2>&1; then
+  echo "FAIL - provenance needs the git repository (the reports' stamps are commits)"
   exit 1
+fi
+# A shallow clone lacks the history the commit checks need: try to deepen it; failing that, the
+# checks that need no history still run (a stamp, not dirty) and the rest are said to be skipped.
+history=1
+if [ "$(git rev-parse --is-shallow-repository)" = true ]; then
+  git fetch --quiet --unshallow >/dev/null 2>&1 || true
+  if [ "$(git rev-parse --is-shallow-repository)" = true ]; then
+    history=0
+    echo "# shallow clone: only stamp presence and cleanliness are checked, not the commits they name"
+  fi
 fi
 reports=(experiments/sigma0/*/sigma0.csv experiments/sigma0/*/report.md experiments/SIGMA0.md experiments/TABLES.md
          experiments/EXUDE_VS_CGAL.md proofs/EMPIRICAL.md proofs/TIGHTNESS.md paper-constants/README.md
@@ -43,6 +53,11 @@ for r in "${reports[@]}"; do
   fi
   if [[ $stamp == *-dirty ]]; then
     echo "FAIL - $r: made from a dirty tree ($stamp)"; fail=1; continue
+  fi
+  if [ "$history" = 0 ]; then
+    echo "ok   - $r: code revision $stamp (commit checks skipped: shallow clone)"
+    stamped=$((stamped + 1))
+    continue
   fi
   if ! git cat-file -e "$stamp^{commit}" 2>/dev/null; then
     echo "FAIL - $r: $stamp is not a commit of this repository"; fail=1; continue
