@@ -9,7 +9,7 @@
 # The rows are chosen from the committed data, not listed here: a sweep's smallest run and
 # its median run (by vertex count), the reference point of paper-constants/ and its whole
 # catalog, the |S0| ~ 1000 column of EMPIRICAL.md's trend table at rho0 = 1, the tables of the
-# smallest data set of TABLES.md (Permutahedron: ours, the distributions, the comparisons).
+# smallest data set of TABLES.md (Permutahedron: our rows B, I, R, X, X+ of Table 1, run times masked).
 import csv, io, os, re, subprocess, sys, tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
