@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: MIT
 // The bounded pipeline B -> I -> R -> X (issue: bounded domains): exact validation on a cube,
 // a sphere and a torus; the meshes against CGAL triangulations rebuilt from scratch (an
-// independent recount); the boundary limits by brute force; determinism; protection; and
-// bad surfaces rejected with one-line reasons.
+// independent recount; this also checks bounded/delaunay); the boundary limits by brute
+// force; determinism; X+.  Protection is in test_protection.cpp, surface checks in
+// test_surface.cpp.
 #include "bounded/delaunay.hpp"
 #include "bounded/pipeline.hpp"
 #include "bounded/protection.hpp"
@@ -225,81 +226,6 @@ TEST_CASE("bounded: same input and seed give the same weights bit for bit and th
   CHECK(e.X.mesh.weights == a.X.mesh.weights);
 }
 
-TEST_CASE("bounded: protection splits until every equator sphere is empty and every triangle is a face",
-          "[bounded]") {
-  const auto seed = testing::test_seed("bounded protection");
-  // A coarse torus tube: many equator spheres reach vertices across the tube.
-  Surface s = bounded::check_surface(testing::torus(40, 16, seed));
-  const size_t before = bounded::unprotected_triangles(s.points, s.triangles).size();
-  REQUIRE(before > 0);
-  const auto rep = bounded::protect(s, 100000, bounded::delaunay_missing_faces);
-  INFO(rep.summary());
-  CHECK(rep.initial_unprotected == before);
-  CHECK(rep.splits > 0);
-  CHECK(rep.unprotected == 0);
-  CHECK(bounded::unprotected_triangles(s.points, s.triangles).empty());
-  CHECK(bounded::delaunay_missing_faces(s).empty());
-  // A 45-degree wedge: ties at its corners, missing faces split.
-  Surface w = bounded::check_surface(testing::wedge(45));
-  CHECK(bounded::protect(w, 1000, bounded::delaunay_missing_faces).unprotected == 0);
-  require_valid(run(testing::wedge(45)));
-}
-
-TEST_CASE("bounded: a sharp wedge defeats bisection and the cap says so", "[bounded]") {
-  Surface s = bounded::check_surface(testing::wedge(5.0));
-  const auto rep = bounded::protect(s, 300, bounded::delaunay_missing_faces);
-  CHECK(rep.unprotected > 0);
-  CHECK(rep.capped);
-  CHECK(rep.splits >= 300);
-  CHECK(rep.summary().find("split cap reached") != std::string::npos);
-  bounded::PipelineOptions o;
-  o.max_splits = 300;
-  CHECK_THROWS_AS(bounded::run_pipeline(bounded::check_surface(testing::wedge(5.0)), o), bounded::SurfaceError);
-}
-
-TEST_CASE("bounded: bad surfaces are rejected with a one-line reason", "[bounded]") {
-  const auto rejects = [](Surface s, const std::string& what) {
-    try {
-      bounded::check_surface(std::move(s));
-      FAIL("accepted a surface that should be rejected: " << what);
-    } catch (const bounded::SurfaceError& e) {
-      const std::string msg = e.what();
-      INFO(msg);
-      CHECK(msg.find(what) != std::string::npos);
-      CHECK(msg.find('\n') == std::string::npos);
-    }
-  };
-  Surface open = testing::box(1, 1, 1);
-  open.triangles.pop_back();
-  rejects(open, "not closed");
-  Surface flipped = testing::box(1, 1, 1);
-  std::swap(flipped.triangles[0][1], flipped.triangles[0][2]);
-  rejects(flipped, "inconsistently oriented");
-  Surface nonmanifold = testing::box(1, 1, 1);  // a third triangle on edge (0, 1)
-  nonmanifold.points.push_back({0.5, -1, 0.5});
-  nonmanifold.triangles.push_back({0, 1, 8});
-  rejects(nonmanifold, "non-manifold");
-  Surface two = testing::box(1, 1, 1);  // two overlapping cubes
-  for (const auto& p : testing::box(1, 1, 1).points) two.points.push_back({p.x + 0.5, p.y + 0.5, p.z + 0.5});
-  for (const auto& t : testing::box(1, 1, 1).triangles) two.triangles.push_back({t[0] + 8, t[1] + 8, t[2] + 8});
-  rejects(two, "intersects itself");
-  Surface nan = testing::box(1, 1, 1);
-  nan.points[3].y = std::nan("");
-  rejects(nan, "non-finite");
-  Surface dup = testing::box(1, 1, 1);
-  dup.points[7] = dup.points[6];
-  rejects(dup, "coincide");
-  Surface flat = testing::box(1, 1, 1);
-  flat.points.push_back({0.5, 0, 0});
-  flat.triangles.push_back({0, 1, 8});
-  rejects(flat, "degenerate");
-  Surface inward = testing::box(1, 1, 1);
-  for (auto& t : inward.triangles) std::swap(t[1], t[2]);
-  CHECK(bounded::check_surface(inward).reoriented);
-  CHECK_THROWS_AS(bounded::read_surface("/nonexistent/surface.off"), bounded::SurfaceError);
-  CHECK_THROWS_AS(bounded::read_surface("surface.xyz"), bounded::SurfaceError);
-}
-
 TEST_CASE("bounded: shifted protecting spheres pass through their triangle, hold no vertex, and only raise inner-side limits",
           "[bounded]") {
   const auto seed = testing::test_seed("bounded shifted spheres");
@@ -376,4 +302,8 @@ TEST_CASE("bounded: X+ (shifted spheres, beyond the paper) validates exactly and
   }
   CHECK(pumped > 0);
   CHECK(x.mesh.mesh.weights != r.X.mesh.weights);  // the limits changed something
+}
+
+TEST_CASE("bounded: a protected 45-degree wedge (ties at its corners) runs through I R X and validates", "[bounded]") {
+  require_valid(run(testing::wedge(45)));
 }
