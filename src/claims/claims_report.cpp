@@ -108,6 +108,9 @@ ClaimsReport claims_report(const ClaimsReportOptions& o) {
                     t.not_applicable, t.evaluated() > 0 ? format_ratio(t.sup_log10_ratio).c_str() : "-",
                     to_string(st.status).c_str());
       text << line;
+      // Issue 15: no maximum over the (rho0, omega0) grid without its argument.
+      if (t.worst && std::isfinite(t.sup_log10_ratio))
+        text << "      sup at " << fmt_params(t.sup_rho0, t.sup_omega0) << "\n";
       nlohmann::json js{{"id", spec.id},
                         {"statement", spec.statement},
                         {"kind", spec.kind == StepKind::identity ? "identity" : "inequality"},

@@ -76,6 +76,11 @@ EOF
 grep -q "^statuses: held_tight if sup LHS/RHS >= 0.999" <("$bin" claims --claim 2 --samples 10) ||
   { echo "FAIL: the text output does not state the tightness threshold"; fail=1; }
 
+# Issue 15: a step's sup LHS/RHS over the grid is printed with the (rho0, omega0) attaining it.
+"$bin" claims --claim 4 --samples 50 --seed 7 >"$tmp/sup"
+[ "$(grep -c '^      sup at rho0=[0-9.]* omega0=[0-9.]*$' "$tmp/sup")" -eq "$(grep -Ec '^  [A-Za-z_0-9]+ +(conclusion|step) .* [0-9][0-9.e-]* +[a-z_]+$' "$tmp/sup")" ] ||
+  { echo "FAIL: a step's sup LHS/RHS is printed without the (rho0, omega0) attaining it"; fail=1; }
+
 # Determinism: checks and search, text and JSON.
 "$bin" claims --claim 4 --samples 50 --seed 7 >"$tmp/a" && "$bin" claims --claim 4 --samples 50 --seed 7 >"$tmp/b"
 cmp -s "$tmp/a" "$tmp/b" || { echo "FAIL: same seed, different text output"; fail=1; }
