@@ -14,6 +14,14 @@
 
 namespace sliverkit::testing {
 
+/// n uniform random points in [0, 1)^3 (seeded), not refined.
+inline std::vector<geometry::Vec3<double>> uniform_points(size_t n, std::uint64_t seed) {
+  pointsets::GeneratorOptions g;
+  g.n = n;
+  g.seed = seed;
+  return pointsets::generate_points(g);
+}
+
 /// n random points (seeded), refined to radius-edge ratio rho0.
 inline std::vector<geometry::Vec3<double>> refined_points(std::uint64_t seed, size_t n = 120, double rho0 = 2.0) {
   pointsets::GeneratorOptions g;

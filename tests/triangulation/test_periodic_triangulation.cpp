@@ -4,6 +4,7 @@
 #include "geometry/orthosphere.hpp"
 #include "pointsets/generators.hpp"
 #include "geometry/tetra_quality.hpp"
+#include "support/periodic_sets.hpp"
 #include "support/seed.hpp"
 #include "triangulation/periodic_triangulation.hpp"
 #include "triangulation/refine.hpp"
@@ -17,22 +18,11 @@ using namespace sliverkit;
 using namespace sliverkit::triangulation;
 using geometry::Exact;
 
-namespace {
-
-std::vector<geometry::Vec3<double>> uniform(size_t n, std::uint64_t seed) {
-  pointsets::GeneratorOptions g;
-  g.n = n;
-  g.seed = seed;
-  return pointsets::generate_points(g);
-}
-
-}  // namespace
-
 TEST_CASE("periodic regular triangulation: validator, hidden points, weight limit", "[triangulation][regular]") {
   const std::uint64_t seed = sliverkit::testing::test_seed("regular");
   RefinementOptions o;
   o.rho0 = 1.5;
-  const auto pts = refine_to_ratio(uniform(200, seed), o).points;
+  const auto pts = refine_to_ratio(testing::uniform_points(200, seed), o).points;
   const PeriodicMesh del = periodic_delaunay(pts);
   const auto n2 = nearest_neighbour_distance2(del);
   // Weights in W(p) = [0, omega0^2 N(p)^2] with omega0 = 0.45 (some at the extremes).
@@ -68,7 +58,7 @@ TEST_CASE("periodic regular triangulation: validator, hidden points, weight limi
 }
 
 TEST_CASE("bad point sets are rejected with a reason", "[triangulation]") {
-  auto pts = uniform(100, 9);
+  auto pts = testing::uniform_points(100, 9);
   auto dup = pts;
   dup.push_back(pts[3]);
   CHECK_THROWS_WITH(periodic_delaunay(dup), Catch::Contains("coincide"));
@@ -77,5 +67,5 @@ TEST_CASE("bad point sets are rejected with a reason", "[triangulation]") {
   CHECK_THROWS_WITH(periodic_delaunay(out), Catch::Contains("not in [0,1)^3"));
   out[5].x = std::nan("");
   CHECK_THROWS_WITH(periodic_delaunay(out), Catch::Contains("not in [0,1)^3"));
-  CHECK_THROWS_WITH(periodic_delaunay(uniform(8, 1)), Catch::Contains("1-sheeted"));
+  CHECK_THROWS_WITH(periodic_delaunay(testing::uniform_points(8, 1)), Catch::Contains("1-sheeted"));
 }

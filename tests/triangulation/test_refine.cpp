@@ -4,6 +4,7 @@
 #include "geometry/orthosphere.hpp"
 #include "pointsets/generators.hpp"
 #include "geometry/tetra_quality.hpp"
+#include "support/periodic_sets.hpp"
 #include "support/seed.hpp"
 #include "triangulation/periodic_triangulation.hpp"
 #include "triangulation/refine.hpp"
@@ -17,23 +18,12 @@ using namespace sliverkit;
 using namespace sliverkit::triangulation;
 using geometry::Exact;
 
-namespace {
-
-std::vector<geometry::Vec3<double>> uniform(size_t n, std::uint64_t seed) {
-  pointsets::GeneratorOptions g;
-  g.n = n;
-  g.seed = seed;
-  return pointsets::generate_points(g);
-}
-
-}  // namespace
-
 TEST_CASE("refinement reaches Ratio Property [rho0] for rho0 in {1, 1.5, 2}", "[triangulation][refine]") {
   const std::uint64_t seed = sliverkit::testing::test_seed("refine");
   for (double rho0 : {2.0, 1.5, 1.0}) {
     RefinementOptions o;
     o.rho0 = rho0;
-    const auto r = refine_to_ratio(uniform(150, seed), o);
+    const auto r = refine_to_ratio(testing::uniform_points(150, seed), o);
     INFO("rho0 " << rho0 << ": " << r.stop_reason);
     REQUIRE(r.reached);
     const PeriodicMesh mesh = periodic_delaunay(r.points);
@@ -53,7 +43,7 @@ TEST_CASE("refinement below 1 stops at its cap and says so", "[triangulation][re
   RefinementOptions o;
   o.rho0 = 0.65;
   o.max_points = 400;
-  const auto r = refine_to_ratio(uniform(150, 5), o);
+  const auto r = refine_to_ratio(testing::uniform_points(150, 5), o);
   CHECK_FALSE(r.reached);
   CHECK(r.stop_reason == "point cap reached");
   CHECK(r.max_ratio > 0.65);

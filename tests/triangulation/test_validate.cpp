@@ -5,6 +5,7 @@
 #include "geometry/orthosphere.hpp"
 #include "pointsets/generators.hpp"
 #include "geometry/tetra_quality.hpp"
+#include "support/periodic_sets.hpp"
 #include "support/seed.hpp"
 #include "triangulation/periodic_triangulation.hpp"
 #include "triangulation/refine.hpp"
@@ -18,19 +19,8 @@ using namespace sliverkit;
 using namespace sliverkit::triangulation;
 using geometry::Exact;
 
-namespace {
-
-std::vector<geometry::Vec3<double>> uniform(size_t n, std::uint64_t seed) {
-  pointsets::GeneratorOptions g;
-  g.n = n;
-  g.seed = seed;
-  return pointsets::generate_points(g);
-}
-
-}  // namespace
-
 TEST_CASE("CGAL's periodic Delaunay triangulation passes the exact validator", "[triangulation]") {
-  const auto pts = uniform(400, sliverkit::testing::test_seed("delaunay_valid"));
+  const auto pts = testing::uniform_points(400, sliverkit::testing::test_seed("delaunay_valid"));
   const PeriodicMesh mesh = periodic_delaunay(pts);
   const ValidationReport r = is_delaunay_exact(mesh);
   INFO(r.first_problem);
@@ -70,7 +60,7 @@ TEST_CASE("brute force: every cell's circumsphere is empty of all periodic copie
 }
 
 TEST_CASE("the validator rejects a triangulation with one facet flipped", "[triangulation][mutation]") {
-  const auto pts = uniform(300, sliverkit::testing::test_seed("flip_mutation"));
+  const auto pts = testing::uniform_points(300, sliverkit::testing::test_seed("flip_mutation"));
   PeriodicMesh mesh = periodic_delaunay(pts);
   REQUIRE(is_delaunay_exact(mesh).ok);
   // Find a facet whose 2-3 flip is a valid triangulation (the three new cells positively
