@@ -4,6 +4,7 @@
 #include "claims/runner.hpp"
 #include "claims/status.hpp"
 #include "constants/parameters.hpp"
+#include "geometry/enum_names.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -46,12 +47,10 @@ ClaimStatus search_status(const ClaimCheck& c, const SearchResult& r) {
 }
 
 const char* side_name(Approximation::Side s) {
-  switch (s) {
-    case Approximation::Side::exact: return "exact";
-    case Approximation::Side::lower_bound: return "lower_bound";
-    case Approximation::Side::upper_bound: return "upper_bound";
-  }
-  return "?";
+  using Side = Approximation::Side;
+  static constexpr std::array<geometry::EnumName<Side>, 3> kNames{
+      {{Side::exact, "exact"}, {Side::lower_bound, "lower_bound"}, {Side::upper_bound, "upper_bound"}}};
+  return geometry::name_of(kNames, s);
 }
 
 }  // namespace

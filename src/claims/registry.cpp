@@ -7,6 +7,7 @@
 #include "constants/claim_constants.hpp"
 #include "constants/interval.hpp"
 #include "constants/parameters.hpp"
+#include "geometry/enum_names.hpp"
 #include "geometry/orthosphere.hpp"
 
 #include <algorithm>
@@ -129,13 +130,11 @@ std::string check_ratio_property(const std::vector<WPoint>& pts, const Exact& rh
 }
 
 std::string to_string(Verdict v) {
-  switch (v) {
-    case Verdict::held: return "held";
-    case Verdict::violated: return "violated";
-    case Verdict::undecided: return "undecided";
-    case Verdict::not_applicable: return "n/a";
-  }
-  return "?";
+  using geometry::EnumName;
+  static constexpr std::array<EnumName<Verdict>, 4> kNames{
+      {{Verdict::held, "held"}, {Verdict::violated, "violated"}, {Verdict::undecided, "undecided"},
+       {Verdict::not_applicable, "n/a"}}};
+  return geometry::name_of(kNames, v);
 }
 
 std::string to_string(const Configuration& c) {

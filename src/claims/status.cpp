@@ -2,6 +2,8 @@
 // The verdict vocabulary (issue 15), see the header.
 #include "claims/status.hpp"
 
+#include "geometry/enum_names.hpp"
+
 #include <cmath>
 #include <cstdio>
 
@@ -25,17 +27,16 @@ std::string threshold_text() {
 }  // namespace
 
 std::string to_string(Status s) {
-  switch (s) {
-    case Status::violated: return "violated";
-    case Status::undecided: return "undecided";
-    case Status::not_exercised: return "not_exercised";
-    case Status::vacuous: return "vacuous";
-    case Status::bound_only: return "bound_only";
-    case Status::held_tight: return "held_tight";
-    case Status::held_loose: return "held_loose";
-    case Status::identity_verified: return "identity_verified";
-  }
-  return "?";
+  using geometry::EnumName;
+  static constexpr std::array<EnumName<Status>, 8> kNames{{{Status::violated, "violated"},
+                                                          {Status::undecided, "undecided"},
+                                                          {Status::not_exercised, "not_exercised"},
+                                                          {Status::vacuous, "vacuous"},
+                                                          {Status::bound_only, "bound_only"},
+                                                          {Status::held_tight, "held_tight"},
+                                                          {Status::held_loose, "held_loose"},
+                                                          {Status::identity_verified, "identity_verified"}}};
+  return geometry::name_of(kNames, s);
 }
 
 double tight_log10() { return std::log10(kTightRatio); }
