@@ -138,7 +138,7 @@ CommandRegistrar reg{
                     ->capture_default_str();
       auto* w = sub.add_option("--omega0", o->omega0, "comma-separated Weight Property parameters in (0, 1/2)")
                     ->capture_default_str();
-      sub.add_flag("--json", o->json, "machine-readable output");
+      add_json_flag(sub, o->json);
       sub.add_flag("--timing", o->timing, "include run times (the output is then not byte-reproducible)");
       sub.add_flag("--list", o->list, "list the registered claims and their steps");
       sub.add_option("--out", o->out, "also write the output to this file (atomically)");

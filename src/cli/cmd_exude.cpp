@@ -112,7 +112,7 @@ void declare_options(CLI::App& sub, ExudeCliOptions& o) {
   add_criterion_option(sub, o.criterion);
   add_order_and_check_options(sub, o.order, o.check);
   sub.add_option("--weights", o.weights_out, "write the final weights (hex floats, bit-exact)");
-  sub.add_option("--mesh", o.mesh_out,
+  add_mesh_option(sub, o.mesh_out,
                  "write the final weighted triangulation as Medit .mesh or VTK .vtu (per-cell sigma, zeta, r/l)");
   sub.add_option("--report", o.json_out, "write the JSON report to this file");
   sub.add_option("--passes", o.passes,
@@ -125,7 +125,7 @@ void declare_options(CLI::App& sub, ExudeCliOptions& o) {
                "minimum (certified): the global minimum never decreases; rounds until it stops rising");
   sub.add_option("--polish-cells", o.polish_cells, "with --polish: the worst cells each round starts from")
       ->capture_default_str();
-  sub.add_flag("--json", o.json, "print the JSON report");
+  add_json_flag(sub, o.json, "print the JSON report");
   add_quiet_flag(sub, o.quiet);
 }
 

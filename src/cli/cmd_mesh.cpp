@@ -69,7 +69,7 @@ void declare_options(CLI::App& sub, MeshCliOptions& o) {
   sub.add_option("--max-sinks", o.max_sinks, "R: cap on inserted sinks")->capture_default_str();
   sub.add_option("--out", o.out, "output directory")->capture_default_str();
   sub.add_flag("--no-figure", o.no_figure, "do not draw slivers.png");
-  sub.add_flag("--json", o.json, "print the JSON report");
+  add_json_flag(sub, o.json, "print the JSON report");
   add_quiet_flag(sub, o.quiet);
   sub.add_flag("--boundary-aware", o.boundary_aware,
                "beyond the paper: also exude R with protecting spheres shifted outward (X+)");

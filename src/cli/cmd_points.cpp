@@ -61,8 +61,8 @@ void declare_options(CLI::App& sub, PointsOptions& o) {
   sub.add_option("--out", o.out, "output point file (.pts exact hex, or .xyz)")->required();
   sub.add_option("--max-points", o.max_points, "refinement cap on the number of points (0: 50 n + 1000)");
   sub.add_option("--max-rounds", o.max_rounds, "refinement cap on rounds")->capture_default_str();
-  sub.add_flag("--self-check", o.self_check, "validate the final triangulation exactly");
-  sub.add_flag("--json", o.json, "machine-readable report");
+  add_self_check_flag(sub, o.self_check, false, "validate the final triangulation exactly");
+  add_json_flag(sub, o.json, "machine-readable report");
 }
 
 OptionsCommand<PointsOptions> reg{"points",

@@ -48,8 +48,8 @@ void declare_options(CLI::App& sub, PumpOptions& o) {
                            "seed of the generator");
   add_omega0_option(sub, o.omega0);
   add_criterion_option(sub, o.criterion);
-  sub.add_option("--plot", o.plot, "draw the skyline as a step plot (PNG, gnuplot)");
-  sub.add_flag("--json", o.json, "print the trajectory as JSON");
+  add_plot_option(sub, o.plot, "draw the skyline as a step plot (PNG, gnuplot)");
+  add_json_flag(sub, o.json, "print the trajectory as JSON");
 }
 
 OptionsCommand<PumpOptions> reg{

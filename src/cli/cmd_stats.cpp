@@ -78,9 +78,9 @@ int run_stats(const StatsOptions& o) {
 
 void declare_options(CLI::App& sub, StatsOptions& o) {
   sub.add_option("file", o.file, "point file (.pts or .xyz), points in [0,1)^3")->required();
-  sub.add_flag("--json", o.json, "machine-readable output");
-  sub.add_option("--plot", o.plot, "write the ratio-angle scatter plot (Fig. 3 of the experimental paper) as PNG");
-  sub.add_option("--mesh", o.mesh_out, "write the triangulation as Medit .mesh or VTK .vtu with per-cell fields");
+  add_json_flag(sub, o.json);
+  add_plot_option(sub, o.plot, "write the ratio-angle scatter plot (Fig. 3 of the experimental paper) as PNG");
+  add_mesh_option(sub, o.mesh_out, "write the triangulation as Medit .mesh or VTK .vtu with per-cell fields");
   sub.add_option("--sliver-sigma", o.sliver_sigma,
                  "count cells with sigma = V/L^3 below this exact threshold (fraction or decimal)")
       ->capture_default_str();
@@ -89,7 +89,7 @@ void declare_options(CLI::App& sub, StatsOptions& o) {
                  "which minimum dihedral angle min_dihedral_deg reports: true (zeta, experimental paper) "
                  "or folded (min(theta, 180-theta), CGAL's exuder)")
       ->capture_default_str();
-  sub.add_flag("--self-check,!--no-self-check", o.self_check,
+  add_self_check_flag(sub, o.self_check, true,
                "exact validation: prove the triangulation is the periodic Delaunay triangulation "
                "(on by default; a failure exits 2)");
   sub.add_option("--rho0", o.rho0, "also certify Ratio Property [rho0] (max r/l <= rho0) exactly");

@@ -47,7 +47,7 @@ void declare_options(CLI::App& sub, TetOptions& o) {
   sub.add_option("--other", o.others,
                  "another weighted point x,y,z[,w] for orthosphere emptiness, W_qrs and N(p)");
   sub.add_option("--omega0", o.omega0, "Weight Property parameter, in (0, 1/2)")->capture_default_str();
-  sub.add_flag("--json", o.json, "machine-readable output");
+  add_json_flag(sub, o.json);
   sub.add_flag("--as-double", o.as_double,
                "round every input number to the nearest double first");
   sub.add_flag("--allow-any-weight", o.allow_any_weight,

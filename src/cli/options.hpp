@@ -54,12 +54,32 @@ inline void add_order_and_check_options(CLI::App& sub, std::string& order, std::
 /// `--quiet`: no progress on stderr.
 inline void add_quiet_flag(CLI::App& sub, bool& quiet) { sub.add_flag("--quiet", quiet, "no progress on stderr"); }
 
+/// `--json`: the command's report as JSON on stdout.
+inline void add_json_flag(CLI::App& sub, bool& json, const std::string& help = "machine-readable output") {
+  sub.add_flag("--json", json, help);
+}
+
+/// `--self-check`: validate the result exactly; on by default, it also has `--no-self-check`.
+inline void add_self_check_flag(CLI::App& sub, bool& self_check, bool on_by_default, const std::string& help) {
+  sub.add_flag(on_by_default ? "--self-check,!--no-self-check" : "--self-check", self_check, help);
+}
+
+/// `--mesh PATH` (checked by mesh_format_option below).
+inline void add_mesh_option(CLI::App& sub, std::string& path, const std::string& help) {
+  sub.add_option("--mesh", path, help);
+}
+
+/// `--plot PATH.png` (checked by check_plot_option below).
+inline void add_plot_option(CLI::App& sub, std::string& path, const std::string& help) {
+  sub.add_option("--plot", path, help);
+}
+
 /// The format of `--mesh PATH` (Medit .mesh or VTK .vtu); the default format when PATH is "".
 inline io::MeshFormat mesh_format_option(const std::string& path) {
   if (path.empty()) return io::MeshFormat{};
   try {
     return io::mesh_format_from_path(path);
-  } catch (const io::MeshFormatError& e) {
+  } catch (const io::FileExtensionError& e) {
     throw InputError(std::string("--mesh: ") + e.what());
   }
 }

@@ -8,9 +8,15 @@
 
 #include <array>
 #include <cstddef>
+#include <stdexcept>
 #include <string>
 
 namespace sliverkit::io {
+
+/// A file name whose extension names no format of its kind (format_from_extension below).
+struct FileExtensionError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 
 /// Does `path` end in `extension` (".png") after at least one other character?
 inline bool has_extension(const std::string& path, const std::string& extension) {

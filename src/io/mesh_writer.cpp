@@ -130,7 +130,7 @@ std::string vtu(const PeriodicMesh& mesh, const std::vector<quality::CellMeasure
 MeshFormat mesh_format_from_path(const std::string& path) {
   static constexpr std::array<geometry::EnumName<MeshFormat>, 2> extensions{
       {{MeshFormat::medit, ".mesh"}, {MeshFormat::vtu, ".vtu"}}};
-  return format_from_extension<MeshFormatError>(extensions, path, path, "mesh");
+  return format_from_extension<FileExtensionError>(extensions, path, path, "mesh");
 }
 
 std::string format_mesh(const PeriodicMesh& mesh, const std::vector<quality::CellMeasures>& cells,

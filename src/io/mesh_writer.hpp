@@ -15,22 +15,18 @@
 // Flat cells carry NaN fields ("nan" in the .vtu).  Writers return the file content; the
 // caller writes it atomically.
 #pragma once
+#include "io/file_extension.hpp"
 #include "quality/statistics.hpp"
 #include "triangulation/periodic_mesh.hpp"
 
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace sliverkit::io {
 
-struct MeshFormatError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
 enum class MeshFormat { medit, vtu };
 
-/// ".mesh" -> medit, ".vtu" -> vtu; throws MeshFormatError otherwise.
+/// ".mesh" -> medit, ".vtu" -> vtu; throws io::FileExtensionError otherwise.
 MeshFormat mesh_format_from_path(const std::string& path);
 
 /// An additional integer per-cell field of the .vtu (e.g. the bounded pipeline's sliver and

@@ -74,6 +74,6 @@ TEST_CASE("VTK .vtu: one XML UnstructuredGrid with the per-cell fields", "[io][m
   CHECK(text.rfind("</VTKFile>\n") == text.size() - 11);
   CHECK(io::mesh_format_from_path("x.vtu") == io::MeshFormat::vtu);
   CHECK(io::mesh_format_from_path("x.mesh") == io::MeshFormat::medit);
-  CHECK_THROWS_AS(io::mesh_format_from_path("x.vtk"), io::MeshFormatError);
+  CHECK_THROWS_AS(io::mesh_format_from_path("x.vtk"), io::FileExtensionError);
   CHECK_THROWS_AS(io::format_mesh(two_cells(), {}, io::MeshFormat::vtu), std::invalid_argument);
 }
