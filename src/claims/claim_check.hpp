@@ -53,7 +53,10 @@ struct Configuration {
 };
 
 enum class StepKind { identity, inequality };
-enum class StepRole { conclusion, step };
+/// A step's role: a conclusion of the Claim, a step of the paper's proof, or the repair of a
+/// step that paper-constants/ERRATA.md argues (issue 15: every repair is a checked step; its
+/// entry is StepSpec::erratum).  Only conclusions decide the claim's status.
+enum class StepRole { conclusion, step, repair };
 enum class Verdict { held, violated, undecided, not_applicable };
 
 struct StepSpec {
@@ -63,6 +66,8 @@ struct StepSpec {
   StepRole role;
   /// Hypothesis this step needs that the claim's statement does not give ("" if none).
   std::string needs = "";
+  /// For a repair: the entry of paper-constants/ERRATA.md it checks ("E3"), else "".
+  std::string erratum = "";
 };
 
 struct StepOutcome {
@@ -150,6 +155,10 @@ Exact circumradius2(const std::vector<WPoint>& pts);
 Exact shortest_edge2(const std::vector<WPoint>& pts);
 
 std::string to_string(Verdict v);
+/// "conclusion", "step" or "repair".
+std::string to_string(StepRole r);
+/// The role column of the report: "conclusion", "step", or "repair E3".
+std::string role_label(const StepSpec& s);
 std::string to_string(const Configuration& c);
 
 }  // namespace sliverkit::claims

@@ -53,20 +53,99 @@ const char* side_name(Approximation::Side s) {
   return geometry::name_of(kNames, s);
 }
 
+/// One step's tally and status as JSON (the `steps` rows of `claims --json`, and `--errata`).
+nlohmann::json step_json(const StepSpec& spec, const StepTally& t, const ClaimStatus& st) {
+  nlohmann::json js{{"id", spec.id},
+                    {"statement", spec.statement},
+                    {"kind", spec.kind == StepKind::identity ? "identity" : "inequality"},
+                    {"role", to_string(spec.role)},
+                    {"held", t.held},
+                    {"violations", t.violated},
+                    {"undecided", t.undecided},
+                    {"not_applicable", t.not_applicable},
+                    {"sup_ratio", measured_ratio_json(t)},
+                    {"log10_sup_ratio", measured_log_json(t)},
+                    {"status", to_string(st.status)},
+                    {"status_detail", st.detail}};
+  if (!spec.needs.empty()) js["needs"] = spec.needs;
+  if (!spec.erratum.empty()) js["erratum"] = spec.erratum;
+  if (t.worst && std::isfinite(t.sup_log10_ratio))
+    js["sup_at"] = {{"rho0", constants::format_decimal(t.sup_rho0)},
+                    {"omega0", constants::format_decimal(t.sup_omega0)},
+                    {"configuration", to_string(*t.worst)}};
+  if (t.counterexample)
+    js["counterexample"] = {{"rho0", constants::format_decimal(t.cx_rho0)},
+                            {"omega0", constants::format_decimal(t.cx_omega0)},
+                            {"configuration", to_string(*t.counterexample)}};
+  return js;
+}
+
+/// A counterexample for the text report: at most 600 characters (the whole one is in --json).
+std::string shown_configuration(const Configuration& c) {
+  const std::string cx = to_string(c);
+  return cx.size() > 600 ? cx.substr(0, 600) + "... (" + std::to_string(cx.size()) + " chars; see --json)" : cx;
+}
+
+/// `claims --errata`: per repair step of each check, its verdicts and status, the claim's
+/// conclusions beside it (a repair serves the conclusion it closes the proof of).
+ClaimsReport errata_report(const ClaimsReportOptions& o) {
+  std::ostringstream text;
+  nlohmann::json jrows = nlohmann::json::array();
+  text << "sliverkit claims --errata: the repairs of paper-constants/ERRATA.md as checked steps; seed " << o.seed
+       << ", " << o.samples << " samples per (rho0, omega0), grid rho0 in {" << o.rho0_text << "}, omega0 in {"
+       << o.omega0_text << "}\n";
+  for (const ClaimCheck* c : o.checks) {
+    if (!has_repairs(*c)) continue;
+    const ClaimRun run = run_claim(*c, o.grid, o.samples, o.seed);
+    const ClaimStatus status = claim_status(*c, run);
+    text << "\nClaim " << c->number << " (" << c->title << "): " << status.text() << "; samples " << run.samples
+         << " (rejected by hypotheses: " << run.rejected << ")\n";
+    for (size_t s = 0; s < c->steps.size(); ++s) {
+      const StepSpec& spec = c->steps[s];
+      if (spec.role != StepRole::repair) continue;
+      const StepTally& t = run.steps[s];
+      const ClaimStatus st = step_status(*c, s, run);
+      text << "  " << spec.erratum << " " << spec.id << ": " << spec.statement << "\n    " << st.text() << "; held "
+           << t.held << ", violated " << t.violated << ", undecided " << t.undecided << ", n/a " << t.not_applicable;
+      if (t.evaluated() > 0) text << "; sup LHS/RHS " << format_ratio(t.sup_log10_ratio);
+      if (t.worst && std::isfinite(t.sup_log10_ratio)) text << " at " << fmt_params(t.sup_rho0, t.sup_omega0);
+      text << "\n";
+      if (t.counterexample)
+        text << "    counterexample (" << fmt_params(t.cx_rho0, t.cx_omega0)
+             << "): " << shown_configuration(*t.counterexample) << "\n";
+      nlohmann::json row = step_json(spec, t, st);
+      row["claim"] = c->number;
+      row["claim_status"] = to_string(status.status);
+      row["claim_status_detail"] = status.detail;
+      row["samples"] = run.samples;
+      jrows.push_back(row);
+    }
+  }
+  nlohmann::json j{{"seed", o.seed},         {"samples_per_point", o.samples}, {"rho0", o.rho0_text},
+                   {"omega0", o.omega0_text}, {"tight_ratio", kTightRatio},    {"repairs", jrows}};
+  return {text.str(), j};
+}
+
 }  // namespace
+
+bool has_repairs(const ClaimCheck& check) {
+  return std::any_of(check.steps.begin(), check.steps.end(),
+                     [](const StepSpec& s) { return s.role == StepRole::repair; });
+}
 
 std::string render_claim_list() {
   std::ostringstream os;
   for (const auto& c : claim_checks()) {
     os << "Claim " << c.number << ": " << c.title << "\n";
     for (const auto& s : c.steps)
-      os << "  " << (s.role == StepRole::conclusion ? "[conclusion] " : "[step] ") << s.id << ": " << s.statement
+      os << "  [" << role_label(s) << "] " << s.id << ": " << s.statement
          << "\n";
   }
   return os.str();
 }
 
 ClaimsReport claims_report(const ClaimsReportOptions& o) {
+  if (o.errata) return errata_report(o);
   std::ostringstream text;
   nlohmann::json jclaims = nlohmann::json::array();
   text << "sliverkit claims: seed " << o.seed << ", " << o.samples << " samples per (rho0, omega0), grid "
@@ -103,38 +182,17 @@ ClaimsReport claims_report(const ClaimsReportOptions& o) {
       const ClaimStatus st = step_status(*c, s, run);
       char line[400];
       std::snprintf(line, sizeof line, "  %-26s %-10s %8ld %8ld %8ld %8ld  %-14s %s\n", spec.id.c_str(),
-                    spec.role == StepRole::conclusion ? "conclusion" : "step", t.held, t.violated, t.undecided,
+                    role_label(spec).c_str(), t.held, t.violated, t.undecided,
                     t.not_applicable, t.evaluated() > 0 ? format_ratio(t.sup_log10_ratio).c_str() : "-",
                     to_string(st.status).c_str());
       text << line;
       // Issue 15: no maximum over the (rho0, omega0) grid without its argument.
       if (t.worst && std::isfinite(t.sup_log10_ratio))
         text << "      sup at " << fmt_params(t.sup_rho0, t.sup_omega0) << "\n";
-      nlohmann::json js{{"id", spec.id},
-                        {"statement", spec.statement},
-                        {"kind", spec.kind == StepKind::identity ? "identity" : "inequality"},
-                        {"role", spec.role == StepRole::conclusion ? "conclusion" : "step"},
-                        {"held", t.held},
-                        {"violations", t.violated},
-                        {"undecided", t.undecided},
-                        {"not_applicable", t.not_applicable},
-                        {"sup_ratio", measured_ratio_json(t)},
-                        {"log10_sup_ratio", measured_log_json(t)},
-                        {"status", to_string(st.status)},
-                        {"status_detail", st.detail}};
-      if (!spec.needs.empty()) js["needs"] = spec.needs;
-      if (t.worst && std::isfinite(t.sup_log10_ratio))
-        js["sup_at"] = {{"rho0", constants::format_decimal(t.sup_rho0)},
-                        {"omega0", constants::format_decimal(t.sup_omega0)},
-                        {"configuration", to_string(*t.worst)}};
-      if (t.counterexample) {
-        const std::string cx = to_string(*t.counterexample);
-        js["counterexample"] = {{"rho0", constants::format_decimal(t.cx_rho0)},
-                                {"omega0", constants::format_decimal(t.cx_omega0)},
-                                {"configuration", cx}};
-        const std::string shown = cx.size() > 600 ? cx.substr(0, 600) + "... (" + std::to_string(cx.size()) + " chars; see --json)" : cx;
-        text << "      counterexample (" << fmt_params(t.cx_rho0, t.cx_omega0) << "): " << shown << "\n";
-      }
+      nlohmann::json js = step_json(spec, t, st);
+      if (t.counterexample)
+        text << "      counterexample (" << fmt_params(t.cx_rho0, t.cx_omega0)
+             << "): " << shown_configuration(*t.counterexample) << "\n";
       if (!spec.needs.empty()) text << "      needs: " << spec.needs << "\n";
       jsteps.push_back(js);
     }

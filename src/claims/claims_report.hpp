@@ -23,6 +23,9 @@ struct ClaimsReportOptions {
   long iterations = 3000;                 ///< search evaluations per bound and grid point
   std::uint64_t seed = 1;
   bool search = false, timing = false;
+  /// `claims --errata`: only the repair steps (StepRole::repair) of the checks, one row per repair,
+  /// with the claim's conclusions beside them (paper-constants/ERRATA.md's "Check" lines).
+  bool errata = false;
 };
 
 struct ClaimsReport {
@@ -31,6 +34,9 @@ struct ClaimsReport {
 };
 
 ClaimsReport claims_report(const ClaimsReportOptions& options);
+
+/// Does `check` have a repair step (a checked repair of paper-constants/ERRATA.md)?
+bool has_repairs(const ClaimCheck& check);
 
 /// The registered claims and their steps (`claims --list`).
 std::string render_claim_list();

@@ -129,6 +129,16 @@ std::string check_ratio_property(const std::vector<WPoint>& pts, const Exact& rh
   return "";
 }
 
+std::string to_string(StepRole r) {
+  static constexpr std::array<geometry::EnumName<StepRole>, 3> kNames{
+      {{StepRole::conclusion, "conclusion"}, {StepRole::step, "step"}, {StepRole::repair, "repair"}}};
+  return geometry::name_of(kNames, r);
+}
+
+std::string role_label(const StepSpec& s) {
+  return s.role == StepRole::repair ? "repair " + s.erratum : to_string(s.role);
+}
+
 std::string to_string(Verdict v) {
   using geometry::EnumName;
   static constexpr std::array<EnumName<Verdict>, 4> kNames{

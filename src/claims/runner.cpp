@@ -160,7 +160,7 @@ ClaimRun run_claim(const ClaimCheck& check, const std::vector<Context>& grid, lo
 ClaimStatus step_status(const ClaimCheck& check, size_t step, const ClaimRun& run) {
   const StepSpec& spec = check.steps[step];
   return decide_status(run.steps[step], spec.kind == StepKind::identity,
-                       spec.role == StepRole::conclusion ? check.approximation : Approximation{});
+                       spec.role != StepRole::step ? check.approximation : Approximation{});
 }
 
 std::string baseline_extremes(const ClaimCheck& check, const ClaimRun& run) {

@@ -46,8 +46,8 @@ ClaimRun run_claim(const ClaimCheck& check, const std::vector<Context>& grid, lo
 /// the violation of step `step`.
 Configuration shrink_counterexample(const ClaimCheck& check, const Context& ctx, Configuration cf, int step);
 
-/// The status (status.hpp) of step `step`: its tally, and for a conclusion the check's
-/// approximation.
+/// The status (status.hpp) of step `step`: its tally, and for a conclusion or a repair (measured
+/// on the same samples, e.g. G ⊂ K) the check's approximation.
 ClaimStatus step_status(const ClaimCheck& check, size_t step, const ClaimRun& run);
 /// The claim's status: its conclusions' statuses combined, then the baseline (vacuous when the
 /// conclusions hold on it too).

@@ -214,6 +214,69 @@ ClaimCheck claim03() {
 }
 
 // ---------------------------------------------------------------- Claim 4 (Section 4)
+/// The repaired parallelogram step of Claim 4 (paper-constants/ERRATA.md, E3), decided exactly
+/// on the triangle tri (Weight Property [omega0] holds) with circumcentre x and orthocentre z = x + d,
+/// X2 = X^2.  At a vertex v with edges e1 = v - u (in) and e2 = w - v (out), the perpendicular
+/// bisectors k, l of the edges run along tk = n x e1, tl = n x e2 (n the normal); with d = a tk + b tl
+/// the sector of k, l that contains z lies between sgn(a) tk and sgn(b) tl and has cosine
+/// cos 2phi = sgn(a) sgn(b) e1.e2 / (|e1||e2|): for sgn(a) sgn(b) >= 0 it is the angle between e1 and e2,
+/// pi - psi_v.  Then z is the far vertex of the parallelogram of the strips between k, l and their
+/// power bisectors, of widths W_i = |P_i^2 - Q_i^2| / (2 |e_i|), and
+///   |x - z|^2 = (W1^2 + W2^2 + 2 W1 W2 cos 2phi) / sin^2 2phi <= W^2 max(1/sin^2 phi, 1/sin^2 2phi)
+/// (a convex function of (W1, W2) on [0, W]^2, largest at (W, W) or (W, 0)); as first argued E3
+/// kept only 1/sin phi, which fails for phi > 60 degrees with unequal widths.  out[0..4] are the
+/// steps E3_pair_sin_phi .. E3_distance.
+void evaluate_e3_repair(const WPoint* const tri[3], const Vec3<Exact>& d, const Exact& X2, const Context& ctx,
+                        StepOutcome* out) {
+  const Exact d2 = squared_norm(d);
+  if (sgn(d2) == 0) {  // z = x: |x - z| = 0, no parallelogram is needed
+    for (int i = 0; i < 5; ++i) out[i] = na();
+    return;
+  }
+  const Exact rho2 = ctx.rho0 * ctx.rho0, w2 = ctx.omega0_sq(), w4 = w2 * w2;
+  const Vec3<Exact> n = cross(tri[1]->point - tri[0]->point, tri[2]->point - tri[0]->point);
+  for (int v = 1; v <= 3; ++v) {  // q, r, p: the paper's pair (pq, qr) first
+    const WPoint &a = *tri[(v + 2) % 3], &b = *tri[v % 3], &c = *tri[(v + 1) % 3];
+    const Vec3<Exact> e1 = b.point - a.point, e2 = c.point - b.point;
+    const Vec3<Exact> tk = cross(n, e1), tl = cross(n, e2);
+    const Exact dk = dot(d, tk), dl = dot(d, tl), Tkk = squared_norm(tk), Tll = squared_norm(tl),
+                Tkl = dot(tk, tl);
+    const Exact an = dk * Tll - dl * Tkl, bn = dl * Tkk - dk * Tkl;  // d = (an tk + bn tl) / Gram
+    if (sgn(an) * sgn(bn) < 0) continue;                              // the sector of angle psi_v
+    const Exact cc = dot(e1, e2), M = squared_norm(e1) * squared_norm(e2);  // cos 2phi = cc / sqrt(M)
+    const Exact e1sq = squared_norm(e1), e2sq = squared_norm(e2);
+    const Exact dw1 = a.weight - b.weight, dw2 = b.weight - c.weight;
+    const Exact W1 = dw1 * dw1 / (4 * e1sq), W2 = dw2 * dw2 / (4 * e2sq);  // squared strip widths
+    const Exact Wsq = std::max(W1, W2);
+    const double cos2phi = cc.get_d() / std::sqrt(M.get_d());
+    const double sin2_phi = std::max(0.0, (1 - cos2phi) / 2);     // sin^2 phi
+    const Exact sin2_2phi = 1 - cc * cc / M;                      // sin^2 2phi, rational
+    const double sin2_2phi_d = sin2_2phi.get_d();
+    const Exact kappa = 1 - 1 / (2 * rho2);  // sin phi >= 1/(2 rho0)  iff  cos 2phi <= kappa
+    out[0] = from_sign(sign_a_plus_b_sqrt(Exact(-cc), kappa, M), 0.5 * std::log10((1 / (4 * rho2.get_d())) / sin2_phi));
+    out[1] = {le(Exact(M / (4 * rho2)), Exact(M - cc * cc)),
+              0.5 * std::log10((1 / (4 * rho2.get_d())) / sin2_2phi_d)};
+    // d2 sin^2 phi <= W^2  iff  (2 W^2 - d2) sqrt(M) + d2 cc >= 0.
+    const int as_stated = sign_a_plus_b_sqrt(Exact(d2 * cc), Exact(2 * Wsq - d2), M);
+    const double l_phi = 0.5 * std::log10(d2.get_d() * sin2_phi / Wsq.get_d());
+    const double l_2phi = 0.5 * std::log10(d2.get_d() * sin2_2phi_d / Wsq.get_d());
+    out[2] = from_sign(as_stated, l_phi);
+    const bool by_2phi = d2 * sin2_2phi <= Wsq;
+    out[3] = {as_stated >= 0 || by_2phi ? Verdict::held : Verdict::violated, std::min(l_phi, l_2phi)};
+    // W^2 <= 4 rho0^2 omega0^4 X^2 sin^2 phi  iff  (B - 2 W^2) sqrt(M) - B cc >= 0, B = 4 rho0^2 omega0^4 X^2;
+    // W^2 <= B sin^2 2phi, rational.
+    const Exact B = 4 * rho2 * w4 * X2;
+    const bool phi_ok = sign_a_plus_b_sqrt(Exact(-B * cc), Exact(B - 2 * Wsq), M) >= 0;
+    const bool two_phi_ok = Wsq <= B * sin2_2phi;
+    out[4] = {phi_ok && two_phi_ok ? Verdict::held : Verdict::violated,
+              0.5 * std::max(std::log10(Wsq.get_d() / (B.get_d() * sin2_phi)),
+                             std::log10(Wsq.get_d() / (B.get_d() * sin2_2phi_d)))};
+    return;
+  }
+  out[0] = {Verdict::violated, kInf};  // no vertex has the sector pi - psi containing z
+  for (int i = 1; i < 5; ++i) out[i] = na();
+}
+
 ClaimCheck claim04() {
   ClaimCheck c;
   c.number = 4;
@@ -239,6 +302,20 @@ ClaimCheck claim04() {
       {"distance_vs_phi", "|x - z| <= omega0^2 X / sin phi", StepKind::inequality, StepRole::step},
       {"distance", "|x - z| <= 2 rho0 omega0^2 X", StepKind::inequality, StepRole::step},
       {"triangle_inequality", "Z <= X + |x - z|", StepKind::inequality, StepRole::step},
+      // ERRATA E3: the repair of the sin_phi / sin_xi steps (both fail on samples, see TIGHTNESS.md).
+      {"E3_pair_sin_phi",
+       "some vertex v has the sector of its two edges' bisectors that contains z of angle 2 phi = pi - psi_v; "
+       "for the first such vertex (q, r, p) sin phi >= 1/(2 rho0) (violated if no vertex has one)",
+       StepKind::inequality, StepRole::repair, "", "E3"},
+      {"E3_pair_sin_2phi", "sin 2phi >= 1/(2 rho0) for the same pair", StepKind::inequality, StepRole::repair, "",
+       "E3"},
+      {"E3_parallelogram_as_stated",
+       "|x - z| <= W / sin phi, W the larger strip width of the pair's two edges (E3 as first argued)",
+       StepKind::inequality, StepRole::repair, "", "E3"},
+      {"E3_parallelogram", "|x - z| <= W max(1/sin phi, 1/sin 2phi) (a parallelogram with strip widths <= W)",
+       StepKind::inequality, StepRole::repair, "", "E3"},
+      {"E3_distance", "W max(1/sin phi, 1/sin 2phi) <= 2 rho0 omega0^2 X: the chain to Z <= C4 X closes",
+       StepKind::inequality, StepRole::repair, "", "E3"},
   };
   c.layout = {3, true, true};
   c.sample = [](Rng& rng, const Context& ctx) {
@@ -330,6 +407,7 @@ ClaimCheck claim04() {
       const double ratio = std::sqrt(Z2.get_d()) / (std::sqrt(X2.get_d()) + std::sqrt(d2.get_d()));
       out[11] = from_sign(sign_a_plus_b_sqrt(Exact(X2 + d2 - Z2), Exact(2), Exact(X2 * d2)), std::log10(ratio));
     }
+    evaluate_e3_repair(tri, d, X2, ctx, out.data() + 12);
   };
   return c;
 }
@@ -379,6 +457,9 @@ ClaimCheck claim05() {
       {"L_vs_Y", "L <= 2Y", StepKind::inequality, StepRole::step},
       {"claim3_lower", "c3 Y^2 <= |qrs| (Claim 3)", StepKind::inequality, StepRole::step},
       {"claim3_upper", "|qrs| <= C3 Y^2 (Claim 3)", StepKind::inequality, StepRole::step},
+      // ERRATA E4: Y_vs_L holds through the tetrahedron's circumsphere, not through qrs alone.
+      {"E4_section", "Y <= X (the circumcircle of qrs is a section of the circumsphere), so Y / rho0 <= X / rho0 <= L",
+       StepKind::inequality, StepRole::repair, "", "E4"},
   };
   c.layout = {4, false, true};
   c.sample = [](Rng& rng, const Context& ctx) { return sample_tet_config(rng, ctx, false, false); };
@@ -397,6 +478,7 @@ ClaimCheck claim05() {
     out[5] = sq_le(t.L2, 4 * Y2);
     out[6] = sq_le(Y2 * Y2 / (16 * r3 * r3), t.A2);
     out[7] = sq_le_enclosed(t.A2, ctx.k.pi_lo * ctx.k.pi_lo, ctx.k.pi_hi * ctx.k.pi_hi, Y2 * Y2);
+    out[8] = sq_le(Y2, circumradius2(cf.points));
   };
   return c;
 }

@@ -939,7 +939,14 @@ ClaimCheck claim8() {
   c.steps = {{"edge_le_2X", "longest edge <= 2X (X the circumradius)", StepKind::inequality, StepRole::step},
              {"claim4", "sqrt(1 - 4 omega0^2) X <= Y (Y the orthocircle radius, Claim 4)", StepKind::inequality,
               StepRole::step, "Weight Property [omega0] on the triangle's vertices"},
-             {"as_printed", "longest / shortest edge <= C8", StepKind::inequality, StepRole::conclusion}};
+             {"as_printed", "longest / shortest edge <= C8", StepKind::inequality, StepRole::conclusion},
+             // ERRATA E12: Claim 14 applies Claim 5's lower bound to triangles of Del S^ (of K).
+             {"E12_ratio_as_used", "X <= rho0 L: the Ratio Property [rho0] of the triangle, which Claim 14 borrows "
+              "from Claim 5 (|qrs| >= c3 Y^2 needs it)", StepKind::inequality, StepRole::repair, "", "E12"},
+             {"E12_area_as_used", "c3 X^2 <= area, c3 = 1/(4 rho0^3) (Claim 3's bound as Claim 14 uses it)",
+              StepKind::inequality, StepRole::repair, "", "E12"},
+             {"E12_repaired", "X <= (rho1 / sqrt(1 - 4 omega0^2)) L (Claims 4 lower and 7: the Ratio Property the "
+              "repair uses instead)", StepKind::inequality, StepRole::repair, "", "E12"}};
   c.sample = [](Rng& rng, const Context& ctx) { return pick(registry_data(ctx.rho0, ctx.omega0).c8, rng); };
   c.check_hypotheses = [](const Configuration& cf, const Context&) { return no_study(cf); };
   c.evaluate = [](const Configuration& cf, const Context& ctx, std::vector<StepOutcome>& out) {
@@ -957,6 +964,15 @@ ClaimCheck claim8() {
     // (hi/lo)^2 <= C8^2 = 4 rho1^2 / k  <=>  k hi <= 4 rho1^2 lo.
     out[2] = {le_enclosed(Exact(k * hi), ctx.k.rho1_sq_lo, ctx.k.rho1_sq_hi, Exact(4 * lo)),
               log10_ratio_from_squares(Exact(k * hi), Exact(4 * ctx.k.rho1_sq_lo * lo))};
+    // E12: X^2 <= rho0^2 L^2; c3 X^2 <= area as squares: X^4 <= 16 rho0^6 area^2; X^2 k <= rho1^2 L^2.
+    const Exact r2 = ctx.rho0 * ctx.rho0;
+    out[3] = {le(cc->weight, Exact(r2 * lo)), log10_ratio_from_squares(cc->weight, Exact(r2 * lo))};
+    const Exact area2 = geometry::squared_norm(geometry::cross(EPoint(p[1].point - p[0].point),
+                                                               EPoint(p[2].point - p[0].point))) / 4;
+    const Exact lhs = cc->weight * cc->weight, rhs = 16 * r2 * r2 * r2 * area2;
+    out[4] = {le(lhs, rhs), log10_ratio_from_squares(lhs, rhs)};
+    out[5] = {le_enclosed(Exact(k * cc->weight), ctx.k.rho1_sq_lo, ctx.k.rho1_sq_hi, lo),
+              log10_ratio_from_squares(Exact(k * cc->weight), Exact(ctx.k.rho1_sq_lo * lo))};
   };
   return c;
 }
@@ -1006,6 +1022,13 @@ ClaimCheck claim10or11(int number) {
               nu ? "longest / shortest edge of G at p <= nu0 (log10 log10 nu0 ~ 1668 at rho0 = 1)"
                  : "deg_G(p) <= delta0",
               StepKind::inequality, StepRole::conclusion}};
+  // ERRATA E9: the volume argument needs the balls around the neighbours of p disjoint, i.e. two
+  // neighbours r, r' at least N(p)/nu0 apart; the repair gets it from |r - r'| >= N(r') and Claim 10 at r'.
+  if (!nu)
+    c.steps.push_back({"E9_separation",
+                       "N(p) <= nu0 |r - r'| for every two neighbours r != r' of p in G (reported as "
+                       "log10 of N(p) / min |r - r'| against log10 nu0)",
+                       StepKind::inequality, StepRole::repair, "", "E9"});
   // G ⊂ K, so nu(p, G) <= nu(p, K) and deg_G(p) <= deg_K(p): a violation here is one of K, holding is not.
   c.approximation = kGraphApproximation;
   c.sample = [](Rng& rng, const Context& ctx) { return pick(registry_data(ctx.rho0, ctx.omega0).c10, rng); };
@@ -1025,6 +1048,17 @@ ClaimCheck claim10or11(int number) {
       out[0] = astronomic_le(0.5 * log10_ratio(hi, lo), d.lo_log10_log10_nu0);
     } else {
       out[0] = astronomic_le(std::log10(static_cast<double>(cf.others.size())), d.lo_log10_log10_delta0);
+      // E9: min |r - r'|^2 over pairs of neighbours, N(p)^2 the nearest neighbour (an edge of Del S, in G).
+      Exact np = -1, sep = -1;
+      for (size_t i = 0; i < cf.others.size(); ++i) {
+        const Exact a = geometry::squared_distance(cf.points[0].point, cf.others[i].point);
+        if (np < 0 || a < np) np = a;
+        for (size_t j = i + 1; j < cf.others.size(); ++j) {
+          const Exact b = geometry::squared_distance(cf.others[i].point, cf.others[j].point);
+          if (sep < 0 || b < sep) sep = b;
+        }
+      }
+      if (sep > 0) out[1] = astronomic_le(0.5 * log10_ratio(np, sep), d.lo_log10_log10_nu0);
     }
   };
   return c;

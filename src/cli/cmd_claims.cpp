@@ -22,7 +22,7 @@ using namespace sliverkit::claims;
 
 struct ClaimsOptions {
   std::vector<int> claims;
-  bool all = false, search = false, json = false, timing = false, list = false;
+  bool all = false, search = false, json = false, timing = false, list = false, errata = false;
   long samples = 1000;
   long iterations = 3000;
   std::uint64_t seed = 1;
@@ -92,11 +92,14 @@ int run_claims(const ClaimsOptions& o) {
     std::cout << render_claim_list();
     return 0;
   }
-  if (o.all == !o.claims.empty()) throw InputError("claims: give exactly one of --claim N or --all");
+  if (o.errata && o.search) throw InputError("claims: --errata does not take --search");
+  // --errata alone: every check with a repair step.
+  if (!(o.errata && o.claims.empty()) && o.all == !o.claims.empty())
+    throw InputError("claims: give exactly one of --claim N or --all");
   if (o.samples <= 0) throw InputError("--samples must be positive, got " + std::to_string(o.samples));
   if (o.iterations <= 0) throw InputError("--iterations must be positive, got " + std::to_string(o.iterations));
   ClaimsReportOptions r;
-  if (o.all) {
+  if (o.all || (o.errata && o.claims.empty())) {
     for (const auto& c : claim_checks()) r.checks.push_back(&c);
   } else {
     for (int n : o.claims) {
@@ -118,6 +121,7 @@ int run_claims(const ClaimsOptions& o) {
   r.seed = o.seed;
   r.search = o.search;
   r.timing = o.timing;
+  r.errata = o.errata;
   const ClaimsReport report = claims_report(r);
   const std::string result = o.json ? report.json.dump(2) + "\n" : report.text;
   return print_output(result, o.out);
@@ -141,6 +145,9 @@ CommandRegistrar reg{
       add_json_flag(sub, o->json);
       sub.add_flag("--timing", o->timing, "include run times (the output is then not byte-reproducible)");
       sub.add_flag("--list", o->list, "list the registered claims and their steps");
+      sub.add_flag("--errata", o->errata,
+                   "only the repairs of paper-constants/ERRATA.md, each a checked step (every claim with one, "
+                   "or those of --claim)");
       sub.add_option("--out", o->out, "also write the output to this file (atomically)");
       sub.add_flag("--empirical", o->empirical,
                    "Claims 6-11 and the Sliver Theorem on real triangulations: the report proofs/EMPIRICAL.md "
