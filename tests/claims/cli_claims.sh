@@ -78,7 +78,7 @@ grep -q "^statuses: held_tight if sup LHS/RHS >= 0.999" <("$bin" claims --claim 
 
 # Issue 15: a step's sup LHS/RHS over the grid is printed with the (rho0, omega0) attaining it.
 "$bin" claims --claim 4 --samples 50 --seed 7 >"$tmp/sup"
-[ "$(grep -c '^      sup at rho0=[0-9.]* omega0=[0-9.]*$' "$tmp/sup")" -eq "$(grep -Ec '^  [A-Za-z_0-9]+ +(conclusion|step) .* [0-9][0-9.e-]* +[a-z_]+$' "$tmp/sup")" ] ||
+[ "$(grep -c '^      sup at rho0=[0-9.]* omega0=[0-9.]*$' "$tmp/sup")" -eq "$(grep -Ec '^  [A-Za-z_0-9]+ +(conclusion|step|repair E[0-9]+) .* [0-9][0-9.e-]* +[a-z_]+$' "$tmp/sup")" ] ||
   { echo "FAIL: a step's sup LHS/RHS is printed without the (rho0, omega0) attaining it"; fail=1; }
 
 # Determinism: checks and search, text and JSON.
@@ -118,6 +118,31 @@ for want in '^| claim .* | status |$' '^| 9 pairs with angle qpu < eta0 .* | - |
             '^| +random-2 ' '^| +trajectories '; do
   grep -q -- "$want" "$tmp/emp1.md" || { echo "FAIL: --empirical output lacks $want"; fail=1; }
 done
+
+# --errata (issue 15): the repairs of paper-constants/ERRATA.md as checked steps; the repair E3 as
+# first argued is false (a shrunk counterexample), the corrected one holds; same seed, same bytes.
+expect_error "--errata with --search" --errata --search
+"$bin" claims --errata --claim 4 --claim 5 --samples 300 --seed 1 --rho0 1,2 --omega0 0.3 >"$tmp/err1.txt" 2>&1 || { echo "FAIL: --errata exit $?"; fail=1; }
+"$bin" claims --errata --claim 4 --claim 5 --samples 300 --seed 1 --rho0 1,2 --omega0 0.3 --json >"$tmp/err1.json" 2>&1 || { echo "FAIL: --errata --json exit $?"; fail=1; }
+"$bin" claims --errata --claim 4 --claim 5 --samples 300 --seed 1 --rho0 1,2 --omega0 0.3 >"$tmp/err2.txt" 2>&1
+cmp -s "$tmp/err1.txt" "$tmp/err2.txt" || { echo "FAIL: --errata, same seed, different output"; fail=1; }
+grep -A1 '^  E3 E3_parallelogram_as_stated:' "$tmp/err1.txt" | grep -q '^    violated (' || { echo "FAIL: --errata: E3 as stated is not violated"; cat "$tmp/err1.txt"; fail=1; }
+grep -A1 '^  E3 E3_parallelogram:' "$tmp/err1.txt" | grep -q '^    held_tight' || { echo "FAIL: --errata: corrected E3 not held_tight"; fail=1; }
+grep -q '^  E4 E4_section:' "$tmp/err1.txt" || { echo "FAIL: --errata: no E4"; fail=1; }
+python3 - "$tmp/err1.json" <<'PY' || fail=1
+import json, sys
+j = json.load(open(sys.argv[1]))
+rows = {r["id"]: r for r in j["repairs"]}
+assert set(r["erratum"] for r in j["repairs"]) == {"E3", "E4"}, rows.keys()
+assert all(r["role"] == "repair" and r["claim"] in (4, 5) for r in j["repairs"])
+bad = rows["E3_parallelogram_as_stated"]
+assert bad["status"] == "violated" and bad["violations"] > 0 and "counterexample" in bad, bad
+assert rows["E3_parallelogram"]["violations"] == 0
+PY
+"$bin" claims --claim 4 --samples 50 --seed 1 --json | python3 -c '
+import json, sys
+steps = json.load(sys.stdin)["claims"][0]["steps"]
+assert [s["erratum"] for s in steps if s["role"] == "repair"] == ["E3"] * 5, steps' || { echo "FAIL: claims --json repair rows"; fail=1; }
 
 [ "$fail" -eq 0 ] && echo "cli_claims: all checks passed"
 exit "$fail"
