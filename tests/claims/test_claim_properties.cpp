@@ -2,7 +2,7 @@
 // Property-based checks (RapidCheck, shrinking on) of Claims 1-5, 12-14: on configurations
 // that satisfy each claim's hypotheses, every conclusion and every proof step that the
 // paper's argument needs holds exactly, and every identity is exact.  The steps the kit
-// found false (Claim 4's first line and its angle steps; Claim 12/14 as printed on a single
+// found false (Claim 4's first line, its angle steps and ERRATA E3's bound as first argued; Claim 12/14 as printed on a single
 // tetrahedron) are excluded here and pinned by test_claim_regressions.cpp instead.
 #include "claim_generators.hpp"
 #include "claims/claim_check.hpp"
@@ -75,7 +75,7 @@ TEST_CASE("Claim 4: c4 X <= Z <= C4 X and the proof steps that hold", "[claims][
       const Context& ctx = ctx_at(r, w);
       rc::prop(std::string("rho0 = ") + r + ", omega0 = " + w, [&] {
         assert_steps(4, *gen_configuration(3, ctx.omega0, true), ctx,
-                     {"min_weighted_distance", "sin_phi", "sin_xi"});
+                     {"min_weighted_distance", "sin_phi", "sin_xi", "E3_parallelogram_as_stated"});
       });
     }
 }
@@ -121,7 +121,7 @@ TEST_CASE("Claims 2-5, 12, 14 on the kit's hard-case sampler (ratio at the bound
   // The seed of the sampler is the generated value: a failure prints it, and
   // `sliverkit claims` reproduces the same configurations from the same seeds.
   const std::map<int, std::set<std::string>> known_false{
-      {4, {"min_weighted_distance", "sin_phi", "sin_xi"}},
+      {4, {"min_weighted_distance", "sin_phi", "sin_xi", "E3_parallelogram_as_stated"}},
       {12, {"as_printed", "claim7"}},
       {14, {"as_printed", "claim12_window", "window_length"}}};
   for (int n : {2, 3, 4, 5, 12, 14})
