@@ -118,6 +118,7 @@ ClaimsReport errata_report(const ClaimsReportOptions& o) {
       row["claim_status"] = to_string(status.status);
       row["claim_status_detail"] = status.detail;
       row["samples"] = run.samples;
+      row["rejected"] = run.rejected;
       jrows.push_back(row);
     }
   }
