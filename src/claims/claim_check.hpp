@@ -90,10 +90,16 @@ inline StepOutcome identity_outcome(bool equal) {
 
 /// Layout of the search vector: n_points x (x, y, z) then, if weighted, one weight fraction
 /// f_i in [0, 1] per point: P_i^2 = f_i omega0^2 min_j |p_i - p_j|^2 (Weight Property).
+/// With on_circumsphere (the bounds of one simplex that are invariant under similarities,
+/// Claims 3-5), the positions are searched as directions: point i is v_i/|v_i|, on the unit
+/// sphere, so the circumradius of a tetrahedron is 1 throughout and Ratio Property becomes
+/// L >= 1/rho0, a constraint the climb can follow (no generality is lost: every tetrahedron
+/// is similar to one inscribed in the unit sphere, every triangle to one on a great circle).
 struct SearchLayout {
   int n_points = 0;
   bool weighted = false;
   bool searchable = false;
+  bool on_circumsphere = false;
 };
 
 /// A baseline that does not use the claim's mechanism (issue 15): the runner evaluates the

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "claims/runner.hpp"
 
+#include "geometry/orthosphere.hpp"
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -212,9 +214,21 @@ Exact nearest_distance2(const Configuration& cf, int i, int n) {
 
 std::vector<double> encode(const Configuration& cf, const SearchLayout& lay, const Exact& omega0) {
   std::vector<double> x;
+  // on_circumsphere: the directions from the circumcentre, in units of the circumradius.
+  Vec3<Exact> centre{0, 0, 0};
+  double radius = 1;
+  if (lay.on_circumsphere && (lay.n_points == 3 || lay.n_points == 4)) {
+    const auto& v = cf.points;
+    const auto s = lay.n_points == 3 ? geometry::circumcircle(v[0].point, v[1].point, v[2].point)
+                                     : geometry::circumsphere(v[0].point, v[1].point, v[2].point, v[3].point);
+    if (s && sgn(s->weight) > 0) {
+      centre = s->point;
+      radius = std::sqrt(s->weight.get_d());
+    }
+  }
   for (int i = 0; i < lay.n_points; ++i) {
-    const auto& p = cf.points[i].point;
-    x.insert(x.end(), {p.x.get_d(), p.y.get_d(), p.z.get_d()});
+    const auto p = cf.points[i].point - centre;
+    x.insert(x.end(), {p.x.get_d() / radius, p.y.get_d() / radius, p.z.get_d() / radius});
   }
   if (lay.weighted) {
     for (int i = 0; i < lay.n_points; ++i) {
@@ -229,8 +243,13 @@ std::vector<double> encode(const Configuration& cf, const SearchLayout& lay, con
 Configuration decode(const std::vector<double>& x, const SearchLayout& lay, const Exact& omega0) {
   Configuration cf;
   cf.points.resize(lay.n_points);
-  for (int i = 0; i < lay.n_points; ++i)
-    cf.points[i].point = {Exact(x[3 * i]), Exact(x[3 * i + 1]), Exact(x[3 * i + 2])};
+  for (int i = 0; i < lay.n_points; ++i) {
+    const double n = lay.on_circumsphere ? std::sqrt(x[3 * i] * x[3 * i] + x[3 * i + 1] * x[3 * i + 1] +
+                                                     x[3 * i + 2] * x[3 * i + 2])
+                                         : 1.0;
+    const double k = n > 0 ? 1 / n : 1.0;
+    cf.points[i].point = {Exact(k * x[3 * i]), Exact(k * x[3 * i + 1]), Exact(k * x[3 * i + 2])};
+  }
   if (lay.weighted) {
     for (int i = 0; i < lay.n_points; ++i) {
       const Exact n2 = nearest_distance2(cf, i, lay.n_points);
@@ -243,8 +262,32 @@ Configuration decode(const std::vector<double>& x, const SearchLayout& lay, cons
 
 }  // namespace
 
+namespace {
+
+/// Root-mean-square distance of the points from their centroid: the unit of the search's
+/// coordinate moves (the bounds are scale invariant, the starts are of any size).
+double spread(const std::vector<double>& x, int n) {
+  double c[3] = {0, 0, 0}, s = 0;
+  for (int i = 0; i < n; ++i)
+    for (int k = 0; k < 3; ++k) c[k] += x[3 * i + k] / n;
+  for (int i = 0; i < n; ++i)
+    for (int k = 0; k < 3; ++k) s += (x[3 * i + k] - c[k]) * (x[3 * i + k] - c[k]);
+  return n > 0 && s > 0 ? std::sqrt(s / n) : 1.0;
+}
+
+}  // namespace
+
+std::string to_string(SearchStarts s) {
+  switch (s) {
+    case SearchStarts::hard_case: return "hard_case";
+    case SearchStarts::random: return "random";
+    case SearchStarts::mixed: return "mixed";
+  }
+  return "?";
+}
+
 SearchResult search_bound(const ClaimCheck& check, const Context& ctx, int step, std::uint64_t seed,
-                          long iterations) {
+                          long iterations, SearchStarts starts) {
   SearchResult res;
   res.step = step;
   res.rho0 = ctx.rho0;
@@ -253,10 +296,10 @@ SearchResult search_bound(const ClaimCheck& check, const Context& ctx, int step,
   if (!lay.searchable) return res;
   Rng rng(mix(seed, 1000 + static_cast<std::uint64_t>(check.number), static_cast<std::uint64_t>(step)));
   std::vector<StepOutcome> out;
-  const auto objective = [&](const Configuration& cf) {
+  const auto objective = [&](const std::vector<double>& v) {
     ++res.evaluations;
     try {
-      if (!evaluate_safely(check, cf, ctx, out)) return -kInf;
+      if (!evaluate_safely(check, decode(v, lay, ctx.omega0), ctx, out)) return -kInf;
     } catch (const std::exception&) {
       return -kInf;
     }
@@ -265,55 +308,164 @@ SearchResult search_bound(const ClaimCheck& check, const Context& ctx, int step,
     return o.log10_ratio;
   };
   const int ncoord = 3 * lay.n_points;
-  const long restarts = std::max<long>(1, std::min<long>(8, iterations / 400));
-  const long per_restart = iterations / restarts;
-  for (long rs = 0; rs < restarts; ++rs) {
-    // Start: the best of a few samples of the claim's own (hard-case) sampler.
-    std::vector<double> x;
-    double f = -kInf;
+  const int dim = ncoord + (lay.weighted ? lay.n_points : 0);
+  // A start: the best of 16 configurations of the claim's own (hard-case) sampler, or a
+  // random one (points uniform in [-1, 1]^3, weight fractions uniform in [0, 1]) drawn until
+  // it meets the hypotheses (Ratio Property), at most kRandomTries draws.
+  constexpr int kRandomTries = 20000;
+  const auto start = [&](bool random, std::vector<double>& x, double& f) {
+    x.clear();
+    f = -kInf;
+    if (random) {
+      for (int k = 0; k < kRandomTries && !std::isfinite(f); ++k) {
+        std::vector<double> y(dim);
+        for (int i = 0; i < ncoord; ++i) y[i] = rng.uniform(-1, 1);
+        for (int i = ncoord; i < dim; ++i) y[i] = rng.uniform01();
+        const double fy = objective(y);
+        if (std::isfinite(fy)) x = y, f = fy;
+      }
+      return;
+    }
     for (int k = 0; k < 16; ++k) {
       Configuration cf = check.sample(rng, ctx);
       if (static_cast<int>(cf.points.size()) != lay.n_points) continue;
       const auto y = encode(cf, lay, ctx.omega0);
-      const double fy = objective(decode(y, lay, ctx.omega0));
-      if (x.empty() || fy > f) {
-        x = y;
-        f = fy;
-      }
+      const double fy = objective(y);
+      if (x.empty() || fy > f) x = y, f = fy;
     }
-    if (x.empty()) continue;
-    double scale = 0.05;
-    int fails = 0;
-    for (long it = 0; it < per_restart; ++it) {
-      std::vector<double> y = x;
-      const int mode = rng.uniform_int(0, 3);
-      if (mode == 0) {
-        for (int i = 0; i < ncoord; ++i) y[i] += scale * rng.normal();
-      } else if (mode <= 2) {
-        const int i = rng.uniform_int(0, static_cast<int>(y.size()) - 1);
-        y[i] += scale * rng.normal();
-      } else if (lay.weighted) {
-        const int i = ncoord + rng.uniform_int(0, lay.n_points - 1);
-        y[i] = rng.coin() ? (rng.coin() ? 0.0 : 1.0) : y[i] + scale * rng.normal();
+  };
+  // One climb from (x, f) with `budget` evaluations: the (1+1)-CMA-ES of Igel, Suttorp and
+  // Hansen (GECCO 2006; Cholesky form, maximizing): a mutation y = x + sigma D A z, z standard
+  // normal, D the unit of each coordinate (the configuration's spread for positions, 1 for
+  // weight fractions); sigma follows the success rule (target rate 2/11) and A learns the
+  // directions of recent successes, so the climb follows the narrow ridges along which the
+  // suprema of Claims 3-5 are approached (an isotropic step stalls there: Claim 5's upper
+  // bound stopped at 0.4113 of 0.41350).  A candidate outside the hypotheses is not just
+  // rejected: it is brought back to the boundary (below), so the climb slides along the Ratio
+  // Property's boundary.  Weight fractions are clamped to [0, 1].  Stops when sigma < 1e-13.
+  const auto climb = [&](std::vector<double>& x, double& f, long budget, double sigma) {
+    const long stop = res.evaluations + budget;
+    const int n = dim;
+    const double p_target = 2.0 / 11, c_p = 1.0 / 12, damp = 1 + n / 2.0, c_c = 2.0 / (n + 2),
+                 c_cov = 2.0 / (n * n + 6), p_thresh = 0.44;
+    const std::vector<double> anchor = x;  // inside the hypotheses (the climb's start)
+    std::vector<double> A(static_cast<size_t>(n) * n, 0.0), pc(n, 0.0);
+    for (int i = 0; i < n; ++i) A[i * n + i] = 1;
+    double p_succ = p_target;
+    while (res.evaluations < stop && sigma > 1e-13) {
+      const double unit = spread(x, lay.n_points);
+      std::vector<double> z(n), az(n, 0.0), y(n);
+      for (auto& zi : z) zi = rng.normal();
+      for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) az[i] += A[i * n + j] * z[j];
+      for (int i = 0; i < n; ++i) y[i] = x[i] + sigma * (i < ncoord ? unit : 1.0) * az[i];
+      for (int i = ncoord; i < n; ++i) y[i] = std::min(1.0, std::max(0.0, y[i]));
+      double fy = objective(y), t_used = 1;
+      if (!std::isfinite(fy)) {
+        // Back inside along the segment from y toward the climb's start (inside the
+        // hypotheses): the first t = 2^k sigma |dy| that is inside, then 6 bisections toward
+        // y.  The point lands on the boundary, displaced along it by the tangential part of
+        // the step, so about half the steps can succeed where the objective pushes across
+        // the boundary (Claim 5's upper bound: 1/L^3 with L >= X/rho0).
+        double dist2 = 0, step2 = 0;
+        for (int i = 0; i < n; ++i) dist2 += (anchor[i] - y[i]) * (anchor[i] - y[i]), step2 += (y[i] - x[i]) * (y[i] - x[i]);
+        const auto at = [&](double t) {
+          std::vector<double> w(n);
+          for (int i = 0; i < n; ++i) w[i] = y[i] + t * (anchor[i] - y[i]);
+          return w;
+        };
+        double lo = 0, hi = dist2 > 0 ? std::min(1.0, std::sqrt(step2 / dist2)) : 1.0, fhi = -kInf;
+        std::vector<double> inside;
+        while (res.evaluations < stop) {
+          inside = at(hi);
+          fhi = objective(inside);
+          if (std::isfinite(fhi) || hi >= 1) break;
+          lo = hi;
+          hi = std::min(1.0, 4 * hi);
+        }
+        for (int k = 0; k < 6 && std::isfinite(fhi) && res.evaluations < stop; ++k) {
+          const double t = (lo + hi) / 2;
+          auto w = at(t);
+          const double fw = objective(w);
+          if (std::isfinite(fw)) hi = t, inside = w, fhi = fw;
+          else lo = t;
+        }
+        if (std::isfinite(fhi)) y = inside, fy = fhi, t_used = 0;
+      }
+      const bool success = std::isfinite(fy) && fy >= f;
+      p_succ = (1 - c_p) * p_succ + c_p * (success ? 1 : 0);
+      sigma *= std::exp((p_succ - p_target) / (damp * (1 - p_target)));
+      if (!success) continue;
+      const bool improved = fy > f;
+      x = y;
+      f = fy;
+      if (!improved) continue;
+      // Rank-one update of C = A A^T toward the evolution path: C' = a C + b pc pc^T.
+      double a = 1 - c_cov, b = c_cov;
+      if (p_succ < p_thresh) {
+        for (int i = 0; i < n; ++i) pc[i] = (1 - c_c) * pc[i] + std::sqrt(c_c * (2 - c_c)) * t_used * az[i];
       } else {
-        const int i = rng.uniform_int(0, ncoord - 1);
-        y[i] += 10 * scale * rng.normal();
+        for (int i = 0; i < n; ++i) pc[i] = (1 - c_c) * pc[i];
+        a += c_cov * c_c * (2 - c_c);
       }
-      const double fy = objective(decode(y, lay, ctx.omega0));
-      if (fy >= f && std::isfinite(fy)) {
-        if (fy > f) fails = 0;
-        x = y;
-        f = fy;
-      } else if (++fails > 60) {
-        scale *= 0.5;
-        fails = 0;
-        if (scale < 1e-10) scale = 0.05;
+      // w = A^-1 pc (Gaussian elimination with partial pivoting; n <= 16).
+      std::vector<double> M = A, w = pc;
+      bool singular = false;
+      for (int col = 0; col < n && !singular; ++col) {
+        int piv = col;
+        for (int r = col + 1; r < n; ++r)
+          if (std::fabs(M[r * n + col]) > std::fabs(M[piv * n + col])) piv = r;
+        if (std::fabs(M[piv * n + col]) < 1e-300) singular = true;
+        if (singular) break;
+        if (piv != col) {
+          for (int k = 0; k < n; ++k) std::swap(M[col * n + k], M[piv * n + k]);
+          std::swap(w[col], w[piv]);
+        }
+        for (int r = col + 1; r < n; ++r) {
+          const double m = M[r * n + col] / M[col * n + col];
+          for (int k = col; k < n; ++k) M[r * n + k] -= m * M[col * n + k];
+          w[r] -= m * w[col];
+        }
       }
+      if (singular) continue;
+      for (int r = n - 1; r >= 0; --r) {
+        for (int k = r + 1; k < n; ++k) w[r] -= M[r * n + k] * w[k];
+        w[r] /= M[r * n + r];
+      }
+      double w2 = 0;
+      for (double wi : w) w2 += wi * wi;
+      if (!(w2 > 0) || !std::isfinite(w2)) continue;
+      const double sa = std::sqrt(a), coef = sa / w2 * (std::sqrt(1 + b / a * w2) - 1);
+      for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) A[i * n + j] = sa * A[i * n + j] + coef * pc[i] * w[j];
     }
-    if (f > res.best_log10_ratio || !res.best) {
-      res.best_log10_ratio = f;
-      res.best = decode(x, lay, ctx.omega0);
-    }
+  };
+  // The budget: at most 50 % over the restarts (one per 1500 evaluations, 1 to 12, each
+  // stopping early once converged), the rest polishing the best configuration found.
+  const long restarts = std::max<long>(1, std::min<long>(12, iterations / 1500));
+  std::vector<double> best;
+  double fbest = -kInf;
+  for (long rs = 0; rs < restarts && res.evaluations < iterations; ++rs) {
+    const bool random = starts == SearchStarts::random || (starts == SearchStarts::mixed && rs % 2 == 1);
+    std::vector<double> x;
+    double f;
+    start(random, x, f);
+    ++res.restarts;
+    if (x.empty() || !std::isfinite(f)) continue;
+    const long left = iterations - res.evaluations;
+    climb(x, f, std::min(left, static_cast<long>(0.5 * iterations) / restarts), 0.05);
+    if (best.empty() || f > fbest) best = x, fbest = f;
+  }
+  // Polish: fresh climbs (sigma and A reset) from the best configuration until the budget is
+  // spent; a reset escapes the stagnation of a climb whose step collapsed on a ridge.
+  for (long before = -1; !best.empty() && res.evaluations < iterations && res.evaluations != before;) {
+    before = res.evaluations;
+    ++res.restarts;
+    climb(best, fbest, iterations - res.evaluations, 1e-2);
+  }
+  if (!best.empty()) {
+    res.best_log10_ratio = fbest;
+    res.best = decode(best, lay, ctx.omega0);
   }
   // The final candidate, evaluated exactly once more for its verdict.
   if (res.best && evaluate_safely(check, *res.best, ctx, out)) {

@@ -65,12 +65,21 @@ struct SearchResult {
   double best_log10_ratio = -std::numeric_limits<double>::infinity();
   Verdict verdict = Verdict::not_applicable;  ///< exact verdict at the best configuration
   std::optional<Configuration> best;
-  long evaluations = 0;
+  long evaluations = 0;  ///< exact evaluations, the draws of random starts included
+  long restarts = 0;     ///< climbs started
 };
 
-/// Adversarial search for sup LHS/RHS of conclusion step `step` at one context.
-/// `iterations` candidate evaluations in total (restarts included).  Deterministic.
+/// Where the search's climbs start: the claim's hard-case sampler (best of 16 of its
+/// configurations, which are weighted toward the extremal families), random configurations
+/// (points uniform in [-1, 1]^3, weight fractions uniform; away from the extremal families:
+/// tests/claims/test_closed_forms.cpp), or alternately one and the other.
+enum class SearchStarts { hard_case, random, mixed };
+std::string to_string(SearchStarts s);
+
+/// Adversarial search for sup LHS/RHS of step `step` (an inequality) at one context.
+/// `iterations` candidate evaluations in total (restarts and random-start draws included).
+/// Deterministic in `seed`.
 SearchResult search_bound(const ClaimCheck& check, const Context& ctx, int step, std::uint64_t seed,
-                          long iterations);
+                          long iterations, SearchStarts starts = SearchStarts::mixed);
 
 }  // namespace sliverkit::claims

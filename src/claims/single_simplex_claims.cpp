@@ -183,7 +183,7 @@ ClaimCheck claim03() {
       {"edges_at_least", "every edge >= X / rho0", StepKind::inequality, StepRole::step},
       {"half_longest", "longest edge <= 2X", StepKind::inequality, StepRole::step},
   };
-  c.layout = {3, false, true};
+  c.layout = {3, false, true, true};
   c.sample = [](Rng& rng, const Context& ctx) {
     Configuration cf;
     cf.points = sample_triangle(rng, ctx.rho0, random_triangle_kind(rng));
@@ -240,7 +240,7 @@ ClaimCheck claim04() {
       {"distance", "|x - z| <= 2 rho0 omega0^2 X", StepKind::inequality, StepRole::step},
       {"triangle_inequality", "Z <= X + |x - z|", StepKind::inequality, StepRole::step},
   };
-  c.layout = {3, true, true};
+  c.layout = {3, true, true, true};
   c.sample = [](Rng& rng, const Context& ctx) {
     Configuration cf;
     cf.points = sample_triangle(rng, ctx.rho0, random_triangle_kind(rng));
@@ -380,7 +380,7 @@ ClaimCheck claim05() {
       {"claim3_lower", "c3 Y^2 <= |qrs| (Claim 3)", StepKind::inequality, StepRole::step},
       {"claim3_upper", "|qrs| <= C3 Y^2 (Claim 3)", StepKind::inequality, StepRole::step},
   };
-  c.layout = {4, false, true};
+  c.layout = {4, false, true, true};
   c.sample = [](Rng& rng, const Context& ctx) { return sample_tet_config(rng, ctx, false, false); };
   c.check_hypotheses = [](const Configuration& cf, const Context& ctx) { return tet_hypotheses(cf, ctx, false); };
   c.evaluate = [](const Configuration& cf, const Context& ctx, std::vector<StepOutcome>& out) {
