@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "claims/claims_report.hpp"
 
+#include "claims/closed_forms.hpp"
 #include "claims/runner.hpp"
 #include "claims/status.hpp"
 #include "constants/parameters.hpp"
@@ -172,23 +173,49 @@ ClaimsReport claims_report(const ClaimsReportOptions& o) {
       }
       for (size_t s = 0; s < c->steps.size() && c->layout.searchable; ++s) {
         const auto& spec = c->steps[s];
-        if (spec.role != StepRole::conclusion || spec.kind != StepKind::inequality) continue;
+        if (spec.kind != StepKind::inequality) continue;
         if (spec.id == "given_claim7") continue;  // the same ratio as as_printed
+        // Conclusions, and the steps whose supremum is known in closed form (closed_forms.hpp).
+        const bool has_form = std::any_of(o.grid.begin(), o.grid.end(), [&](const Context& ctx) {
+          return closed_form(c->number, spec.id, ctx.rho0, ctx.omega0).has_value();
+        });
+        if (spec.role != StepRole::conclusion && !has_form) continue;
         for (const Context& ctx : o.grid) {
           const SearchResult r = search_bound(*c, ctx, static_cast<int>(s), o.seed, o.iterations);
           const ClaimStatus rs = search_status(*c, r);
+          const auto form = closed_form(c->number, spec.id, ctx.rho0, ctx.omega0);
           char line[300];
-          std::snprintf(line, sizeof line, "  search %-14s %-28s sup LHS/RHS %-14s (%s, %ld evaluations)\n",
+          std::snprintf(line, sizeof line, "  search %-16s %-28s sup LHS/RHS %-14s (%s, %ld evaluations, %ld climbs)\n",
                         spec.id.c_str(), fmt_params(ctx.rho0, ctx.omega0).c_str(),
-                        format_ratio(r.best_log10_ratio).c_str(), to_string(rs.status).c_str(), r.evaluations);
+                        format_ratio(r.best_log10_ratio).c_str(), to_string(rs.status).c_str(), r.evaluations,
+                        r.restarts);
           text << line;
+          text << "      " << closed_form_text(form);
           nlohmann::json jr{{"bound", spec.id},
+                            {"role", spec.role == StepRole::conclusion ? "conclusion" : "step"},
                             {"rho0", constants::format_decimal(ctx.rho0)},
                             {"omega0", constants::format_decimal(ctx.omega0)},
                             {"sup_ratio", ratio_json(r.best_log10_ratio)},
                             {"log10_sup_ratio", log_json(r.best_log10_ratio)},
                             {"status", to_string(rs.status)},
-                            {"evaluations", r.evaluations}};
+                            {"evaluations", r.evaluations},
+                            {"climbs", r.restarts},
+                            {"starts", to_string(SearchStarts::mixed)}};
+          if (form) {
+            const double gap = std::isfinite(r.best_log10_ratio) ? std::pow(10.0, r.best_log10_ratio) / form->value - 1
+                                                                 : std::numeric_limits<double>::quiet_NaN();
+            char g[64];
+            std::snprintf(g, sizeof g, "; search/closed form - 1 = %.2e", gap);
+            if (std::isfinite(gap)) text << g;
+            jr["closed_form"] = {{"value", form->value},
+                                 {"formula", form->formula},
+                                 {"attained", form->attained},
+                                 {"maximality", form->proved ? "proved" : "numerical"}};
+            jr["relative_gap"] = std::isfinite(gap) ? nlohmann::json(gap) : nlohmann::json(nullptr);
+          } else {
+            jr["closed_form"] = "none known";
+          }
+          text << "\n";
           if (r.best) {
             jr["configuration"] = to_string(*r.best);
             text << "      at " << to_string(*r.best) << "\n";

@@ -298,6 +298,8 @@ SearchResult search_bound(const ClaimCheck& check, const Context& ctx, int step,
   std::vector<StepOutcome> out;
   const auto objective = [&](const std::vector<double>& v) {
     ++res.evaluations;
+    for (double vi : v)
+      if (!std::isfinite(vi)) return -kInf;  // a degenerate climb: no rational to evaluate
     try {
       if (!evaluate_safely(check, decode(v, lay, ctx.omega0), ctx, out)) return -kInf;
     } catch (const std::exception&) {
@@ -358,6 +360,9 @@ SearchResult search_bound(const ClaimCheck& check, const Context& ctx, int step,
       for (auto& zi : z) zi = rng.normal();
       for (int i = 0; i < n; ++i)
         for (int j = 0; j < n; ++j) az[i] += A[i * n + j] * z[j];
+      bool finite = std::isfinite(unit);
+      for (int i = 0; i < n; ++i) finite = finite && std::isfinite(az[i]);
+      if (!finite) break;  // the covariance degenerated: end this climb (the polish resets it)
       for (int i = 0; i < n; ++i) y[i] = x[i] + sigma * (i < ncoord ? unit : 1.0) * az[i];
       for (int i = ncoord; i < n; ++i) y[i] = std::min(1.0, std::max(0.0, y[i]));
       double fy = objective(y), t_used = 1;
