@@ -10,12 +10,9 @@
 # (the committed EMPIRICAL.md) took 1082 s wall, 926 s CPU and 2.7 GB at load 2.7.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
-build=${1:-$here/build}
-bin=$build/sliverkit
-[ -x "$bin" ] || { echo "regenerate-empirical: $bin not built (run scripts/bootstrap.sh)" >&2; exit 2; }
 source "$here/scripts/provenance.sh"
 provenance_require_clean "$0"
-provenance_require_binary "$bin"
+bin=$(provenance_binary "${1:-$here/build}")
 n=${SLIVERKIT_TABLE_N:-10000}
 trend=${SLIVERKIT_TREND-1000,30000}
 out=$here/proofs/EMPIRICAL.md

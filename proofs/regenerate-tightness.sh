@@ -8,12 +8,9 @@
 # SLIVERKIT_SAMPLES (default 1000) and SLIVERKIT_ITERATIONS (default 3000) override the effort.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
-build=${1:-$here/build}
-bin=$build/sliverkit
-[ -x "$bin" ] || { echo "regenerate-tightness: $bin not built (run scripts/bootstrap.sh)" >&2; exit 2; }
 source "$here/scripts/provenance.sh"
 provenance_require_clean "$0" "$here/proofs/tightness_markdown.py"
-provenance_require_binary "$bin"
+bin=$(provenance_binary "${1:-$here/build}")
 samples=${SLIVERKIT_SAMPLES:-1000}
 iterations=${SLIVERKIT_ITERATIONS:-3000}
 out=$here/proofs/TIGHTNESS.md

@@ -11,6 +11,21 @@ def num(x):
     if isinstance(x, str): return x
     return f"{x:.7g}"
 
+def table(w, head, rows):
+    w("| " + " | ".join(head) + " |")
+    w("|" + "---|" * len(head))
+    for r in rows: w("| " + " | ".join(str(x) for x in r) + " |")
+
+def search_row(r):
+    cf = r.get("closed_form")
+    if isinstance(cf, dict):
+        val, formula = num(cf["value"]), cf["formula"] + ("" if cf["maximality"] == "proved" else " (maximality numerical)")
+        gap = "-" if r.get("relative_gap") is None else f"{r['relative_gap']:.1e}"
+    else:
+        val, formula, gap = "none known", "-", "-"
+    return [f"`{r['bound']}`", r["role"], r["rho0"], r["omega0"], num(r["sup_ratio"]), r["status"], val, gap,
+            formula.replace("|", "&#124;"), f"{r['evaluations']} ({r['climbs']})"]
+
 def main():
     j = json.load(open(sys.argv[1]))
     out = []
@@ -27,28 +42,16 @@ def main():
         w("")
         w("Sampler (every step, exact): sup LHS/RHS over the grid, with the grid point attaining it.")
         w("")
-        w("| step | role | held | violated | undecided | sup LHS/RHS | at | status |")
-        w("|---|---|---|---|---|---|---|---|")
-        for s in c["steps"]:
-            at = s.get("sup_at")
-            where = f"rho0 = {at['rho0']}, omega0 = {at['omega0']}" if at else "-"
-            w(f"| `{s['id']}` | {s['role']} | {s['held']} | {s['violations']} | {s['undecided']} | "
-              f"{num(s['sup_ratio'])} | {where} | {s['status']} |")
+        table(w, ["step", "role", "held", "violated", "undecided", "sup LHS/RHS", "at", "status"],
+              [[f"`{s['id']}`", s["role"], s["held"], s["violations"], s["undecided"], num(s["sup_ratio"]),
+                f"rho0 = {s['sup_at']['rho0']}, omega0 = {s['sup_at']['omega0']}" if s.get("sup_at") else "-",
+                s["status"]] for s in c["steps"]])
         if c.get("search"):
             w("")
             w("Search (random and hard-case starts, every candidate exact), per grid point, beside the closed form:")
             w("")
-            w("| bound | role | rho0 | omega0 | search sup LHS/RHS | status | closed form | search/closed - 1 | formula | evaluations (climbs) |")
-            w("|---|---|---|---|---|---|---|---|---|---|")
-            for r in c["search"]:
-                cf = r.get("closed_form")
-                if isinstance(cf, dict):
-                    val, formula = num(cf["value"]), cf["formula"] + ("" if cf["maximality"] == "proved" else " (maximality numerical)")
-                    gap = "-" if r.get("relative_gap") is None else f"{r['relative_gap']:.1e}"
-                else:
-                    val, formula, gap = "none known", "-", "-"
-                w(f"| `{r['bound']}` | {r['role']} | {r['rho0']} | {r['omega0']} | {num(r['sup_ratio'])} | {r['status']} | "
-                  f"{val} | {gap} | {formula.replace('|', '&#124;')} | {r['evaluations']} ({r['climbs']}) |")
+            table(w, ["bound", "role", "rho0", "omega0", "search sup LHS/RHS", "status", "closed form",
+                      "search/closed - 1", "formula", "evaluations (climbs)"], [search_row(r) for r in c["search"]])
     print("\n".join(out))
 
 main()

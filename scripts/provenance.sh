@@ -8,6 +8,8 @@
 #                                        stamp then says "-dirty")
 #   provenance_require_binary BIN        exit 2 unless BIN was built from this checkout's code
 #                                        (the "code HASH" of its --version)
+#   provenance_binary BUILD_DIR          the sliverkit binary of BUILD_DIR, after checking it is
+#                                        built and from this checkout's code (else exit 2)
 #   provenance_code SCRIPT...            the stamp's hash (short), "-dirty" appended if so
 #   provenance_line SCRIPT...            the report's line: "Code revision `HASH` (the last
 #                                        commit to src/, CMakeLists.txt, cmake/ and SCRIPT...)."
@@ -46,4 +48,10 @@ provenance_require_binary() {  # BIN: built from this checkout's code (its --ver
 provenance_line() {
   local names; names=$(provenance_paths "$@" | tail -n +4 | paste -sd, - | sed 's/,/, /g')
   printf 'Code revision `%s` (the last commit to src/, CMakeLists.txt, cmake/%s).' "$(provenance_code "$@")" "${names:+ and $names}"
+}
+provenance_binary() {  # BUILD_DIR: prints BUILD_DIR/sliverkit once checked
+  local bin=$1/sliverkit
+  [ -x "$bin" ] || { echo "$(basename "$0"): $bin not built (run scripts/bootstrap.sh)" >&2; exit 2; }
+  provenance_require_binary "$bin"
+  printf '%s' "$bin"
 }
