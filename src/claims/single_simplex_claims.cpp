@@ -183,7 +183,7 @@ ClaimCheck claim03() {
       {"edges_at_least", "every edge >= X / rho0", StepKind::inequality, StepRole::step},
       {"half_longest", "longest edge <= 2X", StepKind::inequality, StepRole::step},
   };
-  c.layout = {3, false, true};
+  c.layout = {3, false, true, true};
   c.sample = [](Rng& rng, const Context& ctx) {
     Configuration cf;
     cf.points = sample_triangle(rng, ctx.rho0, random_triangle_kind(rng));
@@ -317,7 +317,7 @@ ClaimCheck claim04() {
       {"E3_distance", "W max(1/sin phi, 1/sin 2phi) <= 2 rho0 omega0^2 X: the chain to Z <= C4 X closes",
        StepKind::inequality, StepRole::repair, "", "E3"},
   };
-  c.layout = {3, true, true};
+  c.layout = {3, true, true, true};
   c.sample = [](Rng& rng, const Context& ctx) {
     Configuration cf;
     cf.points = sample_triangle(rng, ctx.rho0, random_triangle_kind(rng));
@@ -461,7 +461,7 @@ ClaimCheck claim05() {
       {"E4_section", "Y <= X (the circumcircle of qrs is a section of the circumsphere), so Y / rho0 <= X / rho0 <= L",
        StepKind::inequality, StepRole::repair, "", "E4"},
   };
-  c.layout = {4, false, true};
+  c.layout = {4, false, true, true};
   c.sample = [](Rng& rng, const Context& ctx) { return sample_tet_config(rng, ctx, false, false); };
   c.check_hypotheses = [](const Configuration& cf, const Context& ctx) { return tet_hypotheses(cf, ctx, false); };
   c.evaluate = [](const Configuration& cf, const Context& ctx, std::vector<StepOutcome>& out) {
