@@ -55,20 +55,51 @@ double quantile(std::vector<double> v, double q) {
   return v[i] + (h - static_cast<double>(i)) * (v[i + 1] - v[i]);
 }
 
-Interval95 bootstrap_median_interval(const std::vector<double>& values, double level, int resamples,
-                                     std::uint64_t seed) {
+Interval95 bootstrap_interval(const std::vector<double>& values,
+                              const std::function<double(const std::vector<double>&)>& statistic, double level,
+                              int resamples, std::uint64_t seed) {
   if (values.empty()) return {kNaN, kNaN};
-  if (values.size() == 1) return {values[0], values[0]};
+  if (values.size() == 1) return {statistic(values), statistic(values)};
+  if (resamples < 1) throw std::invalid_argument("bootstrap_interval: resamples must be at least 1");
   SplitMix64 g{seed};
-  std::vector<double> medians;
-  medians.reserve(static_cast<size_t>(resamples));
+  std::vector<double> stats;
+  stats.reserve(static_cast<size_t>(resamples));
   std::vector<double> sample(values.size());
   for (int b = 0; b < resamples; ++b) {
     for (auto& s : sample) s = values[g.below(values.size())];
-    medians.push_back(median(sample));
+    stats.push_back(statistic(sample));
   }
   const double a = (1 - level) / 2;
-  return {quantile(medians, a), quantile(medians, 1 - a)};
+  return {quantile(stats, a), quantile(stats, 1 - a)};
+}
+
+Interval95 bootstrap_median_interval(const std::vector<double>& values, double level, int resamples,
+                                     std::uint64_t seed) {
+  return bootstrap_interval(values, [](const std::vector<double>& v) { return median(v); }, level, resamples, seed);
+}
+
+double hodges_lehmann(const std::vector<double>& d) {
+  std::vector<double> walsh;
+  walsh.reserve(d.size() * (d.size() + 1) / 2);
+  for (size_t i = 0; i < d.size(); ++i)
+    for (size_t j = i; j < d.size(); ++j) walsh.push_back(0.5 * (d[i] + d[j]));
+  return median(std::move(walsh));
+}
+
+std::vector<double> holm_adjust(const std::vector<double>& p) {
+  for (double x : p)
+    if (!(x >= 0 && x <= 1)) throw std::invalid_argument("holm_adjust: a p-value outside [0, 1]");
+  const size_t m = p.size();
+  std::vector<size_t> order(m);
+  for (size_t i = 0; i < m; ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return p[a] < p[b]; });
+  std::vector<double> adj(m);
+  double running = 0;
+  for (size_t j = 0; j < m; ++j) {
+    running = std::max(running, std::min(1.0, static_cast<double>(m - j) * p[order[j]]));
+    adj[order[j]] = running;
+  }
+  return adj;
 }
 
 SignedRankResult wilcoxon_signed_rank(const std::vector<double>& d, size_t exact_limit) {
@@ -104,6 +135,7 @@ SignedRankResult wilcoxon_signed_rank(const std::vector<double>& d, size_t exact
   }
   r.w_plus = w2 / 2.0;
   r.w_minus = (total2 - w2) / 2.0;
+  r.rank_biserial = (r.w_plus - r.w_minus) / (r.w_plus + r.w_minus);
   if (n <= exact_limit) {
     // count[s] = number of sign assignments with doubled W+ = s; all 2^n equally likely under H0.
     std::vector<double> count(static_cast<size_t>(total2) + 1, 0.0);

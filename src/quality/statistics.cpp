@@ -148,6 +148,50 @@ Extreme find_extreme(const std::vector<CellRecord>& rec, ExactCache& cache, bool
   return x;
 }
 
+/// The exact k-th smallest value (k >= 1, 1-based, among the non-degenerate cells) of a
+/// measure.  The k-th smallest exact value x* lies in [A, B], A (B) the k-th smallest lower
+/// (upper) bound; cells with hi < A lie strictly below x*, cells with lo > B strictly above,
+/// so x* is the (k - below)-th smallest of the remaining candidates, ordered exactly.
+Extreme find_order_statistic(const std::vector<CellRecord>& rec, ExactCache& cache, long k,
+                             const std::function<double(const CellRecord&)>& lo,
+                             const std::function<double(const CellRecord&)>& hi,
+                             const std::function<Sign(const EQ&, const EQ&)>& cmp) {
+  Extreme x;
+  std::vector<double> los, his;
+  for (const auto& r : rec)
+    if (!r.degenerate) los.push_back(lo(r)), his.push_back(hi(r));
+  if (k < 1 || static_cast<size_t>(k) > los.size()) return x;
+  std::nth_element(los.begin(), los.begin() + (k - 1), los.end());
+  std::nth_element(his.begin(), his.begin() + (k - 1), his.end());
+  const double a = los[static_cast<size_t>(k - 1)], b = his[static_cast<size_t>(k - 1)];
+  long below = 0;
+  std::vector<int> cand;
+  for (size_t i = 0; i < rec.size(); ++i) {
+    const auto& r = rec[i];
+    if (r.degenerate) continue;
+    if (hi(r) < a) {
+      ++below;
+    } else if (!(lo(r) > b)) {
+      cand.push_back(static_cast<int>(i));
+    }
+  }
+  std::vector<const EQ*> q;
+  for (int c : cand) q.push_back(cache.get(c));  // never null for a non-degenerate record
+  std::vector<size_t> order(cand.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](size_t i, size_t j) { return cmp(*q[i], *q[j]) == Sign::negative; });
+  const size_t pick = order.at(static_cast<size_t>(k - below - 1));
+  x.candidates = static_cast<long>(cand.size());
+  x.cell = cand[pick];
+  for (size_t i = 0; i < cand.size(); ++i)
+    if (cmp(*q[i], *q[pick]) == Sign::zero) {
+      ++x.ties;
+      x.cell = std::min(x.cell, cand[i]);
+    }
+  return x;
+}
+
 bool near(double v, double tol, double b) { return std::abs(v - b) <= tol; }
 
 }  // namespace
@@ -344,6 +388,16 @@ Statistics compute_statistics(const PeriodicMesh& mesh, const StatisticsOptions&
   };
   st.sigma.min = finish_s(find_extreme(rec, cache, false, s_lo, s_hi, s_cmp));
   st.sigma.max = finish_s(find_extreme(rec, cache, true, s_lo, s_hi, s_cmp));
+  // The nearest-rank percentile, from the same per-cell values and bounds as the minimum.
+  if (options.sigma_percentile < 1 || options.sigma_percentile > 100)
+    throw std::invalid_argument("the sigma percentile must lie in [1, 100]");
+  const long good = st.tetrahedra - st.degenerate;
+  st.sigma_percentile.percent = options.sigma_percentile;
+  if (good > 0) {
+    st.sigma_percentile.rank = std::max(1L, (options.sigma_percentile * good + 99) / 100);
+    st.sigma_percentile.value =
+        finish_s(find_order_statistic(rec, cache, st.sigma_percentile.rank, s_lo, s_hi, s_cmp));
+  }
 
   for (int conv = 0; conv < 2; ++conv) {
     const auto dc = conv == 0 ? DihedralConvention::true_angle : DihedralConvention::folded;
@@ -427,6 +481,11 @@ nlohmann::json to_json(const Statistics& s, DihedralConvention convention) {
       {"avg_dihedral_deg", avg_or_null(s, z)},
       {"radius_edge", summary_json(s, s.radius_edge)},
       {"sigma", summary_json(s, s.sigma)},
+      {"sigma_percentile",
+       {{"percent", s.sigma_percentile.percent},
+        {"definition", "nearest rank: the k-th smallest sigma, k = ceil(percent N / 100), N non-degenerate cells"},
+        {"rank", s.sigma_percentile.rank},
+        {"value", extreme_json(s.sigma_percentile.value)}}},
       {"dihedral_true", summary_json(s, s.zeta_true)},
       {"dihedral_folded", summary_json(s, s.zeta_folded)},
       {"radius_edge_bins", bins_json(s.radius_edge_bins, kRadiusEdgeBinLabels)},

@@ -50,6 +50,9 @@ struct StatisticsOptions {
   double fuzzy_epsilon = 0.1;
   /// Keep the per-cell double measures (for the mesh writers and the scatter plot).
   bool keep_cells = false;
+  /// The percentile of sigma reported besides its minimum (issue 15: an endpoint that does
+  /// not tie across runs the way the minimum, one cell's value, does), in percent, in [1, 100].
+  int sigma_percentile = 1;
 };
 
 /// An extreme over the cells, decided exactly.
@@ -60,6 +63,17 @@ struct Extreme {
   int cell = -1;           ///< first cell (index into PeriodicMesh::cells) attaining it
   long ties = 0;           ///< number of cells attaining it exactly
   long candidates = 0;     ///< cells recomputed exactly to decide it
+};
+
+/// The nearest-rank P-th percentile of a measure over the N non-degenerate cells: the k-th
+/// smallest value, k = ceil(P N / 100) (at least 1), i.e. the smallest value v such that at
+/// least P% of the cells have a value <= v.  Decided exactly like the extremes (the cells
+/// whose certified double interval can reach rank k are ordered exactly); `extreme.cell` is
+/// the first cell holding the k-th value, `extreme.ties` the cells with that exact value.
+struct Percentile {
+  int percent = 0;
+  long rank = 0;  ///< k (0 when there is no non-degenerate cell)
+  Extreme value;
 };
 
 struct MeasureSummary {
@@ -89,6 +103,7 @@ struct Statistics {
   MeasureSummary radius_edge;                 ///< X/L
   MeasureSummary zeta_true, zeta_folded;      ///< minimum dihedral angle, degrees
   MeasureSummary sigma;                       ///< V/L^3 (signed)
+  Percentile sigma_percentile;                ///< options.sigma_percentile-th percentile of sigma
   Bins radius_edge_bins, zeta_true_bins, zeta_folded_bins;
   long slivers_zeta_true = 0;    ///< zeta < 5 degrees, true angle (= zeta_true_bins.count[0])
   long slivers_zeta_folded = 0;  ///< folded convention

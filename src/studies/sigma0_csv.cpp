@@ -15,7 +15,7 @@ const std::vector<std::string> kColumns = {
     "rho0_target", "rho0_achieved", "refinement_reached", "omega0", "n", "generator", "vertices", "seed",
     "order", "criterion", "status", "min_sigma_before", "min_sigma_after", "min_zeta_before_deg",
     "min_zeta_after_deg", "min_sine_zeta_before_deg", "min_sine_zeta_after_deg", "slivers_zeta5_before",
-    "slivers_zeta5_after", "slivers_sigma001_before", "slivers_sigma001_after", "tetrahedra_before",
+    "slivers_zeta5_after", "slivers_sigma001_before", "slivers_sigma001_after", "p1_sigma_before", "p1_sigma_after", "tetrahedra_before",
     "tetrahedra_after", "weights_changed", "fraction_weights_changed", "decisions", "mismatches",
     "seconds_refinement", "seconds_exudation", "seconds_run"};
 

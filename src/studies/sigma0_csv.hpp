@@ -14,6 +14,11 @@
 namespace sliverkit::studies::sigma0 {
 
 /// The columns, in order.  The last three (timings) are the only non-deterministic ones.
+/// Endpoints of a run (issue 15, deliverable 6): min_sigma_* (the minimum, the empirical
+/// sigma0), p1_sigma_* (the nearest-rank 1st percentile of sigma over the same cells,
+/// quality::Percentile), slivers_sigma001_* (cells with sigma < 0.01) and slivers_zeta5_*
+/// (cells with true minimum dihedral < 5 degrees), before and after exudation.  Files
+/// written before p1_sigma_* existed still parse (their cells are empty, the report says so).
 extern const std::vector<std::string> kColumns;
 
 /// One row: column -> cell text (a missing column is an empty cell).

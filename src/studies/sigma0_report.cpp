@@ -6,6 +6,7 @@
 #include "io/atomic_file.hpp"
 #include "io/gnuplot.hpp"
 #include "quality/sample_statistics.hpp"
+#include "studies/sigma0_comparisons.hpp"
 
 #include <mpfr.h>
 
@@ -25,6 +26,7 @@ using nlohmann::json;
 constexpr int kBootstrapResamples = 10000;
 constexpr std::uint64_t kBootstrapSeed = 20240808;  // fixed: the report is a function of the CSV
 constexpr double kLevel = 0.95;
+constexpr double kAlpha = 0.05;  // family-wise error rate of the paired comparisons (Holm)
 
 std::string g10(double v) { return fmt("%.10g", v); }
 
@@ -100,11 +102,11 @@ void cells_section(Sweep& w, const Csv& csv) {
      << "## Cells\n\n"
      << "| rho0 target | rho0 achieved | omega0 | n | vertices (median) | order | criterion | seeds | sigma0 before (median) | "
         "**sigma0 after (median)** | 95% interval | min..max | zeta after, deg (median) | slivers zeta<5 before -> after (sum) | "
-        "sigma<0.01 before -> after (sum) | weights changed (median) | mismatches |\n"
-     << "| --- | ---: | ---: | ---: | ---: | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+        "sigma<0.01 before -> after (sum) | weights changed (median) | mismatches | 1st percentile of sigma after (median) |\n"
+     << "| --- | ---: | ---: | ---: | ---: | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
   S["cells"] = json::array();
   for (const auto& [k, rs] : cells) {
-    std::vector<double> after, before, zeta, verts, frac, secs;
+    std::vector<double> after, before, zeta, verts, frac, secs, p1;
     double achieved = 0, sz_b = 0, sz_a = 0, ss_b = 0, ss_a = 0, mism = 0;
     for (const Row* r : rs) {
       after.push_back(num(*r, "min_sigma_after"));
@@ -113,6 +115,7 @@ void cells_section(Sweep& w, const Csv& csv) {
       verts.push_back(num(*r, "vertices"));
       frac.push_back(num(*r, "fraction_weights_changed"));
       secs.push_back(num(*r, "seconds_run"));
+      if (const double v = num(*r, "p1_sigma_after"); !std::isnan(v)) p1.push_back(v);
       achieved = std::max(achieved, num(*r, "rho0_achieved"));
       sz_b += num(*r, "slivers_zeta5_before"), sz_a += num(*r, "slivers_zeta5_after");
       ss_b += num(*r, "slivers_sigma001_before"), ss_a += num(*r, "slivers_sigma001_after");
@@ -129,6 +132,9 @@ void cells_section(Sweep& w, const Csv& csv) {
               {"slivers_zeta5_after", sz_a}, {"slivers_sigma001_before", ss_b}, {"slivers_sigma001_after", ss_a},
               {"median_fraction_weights_changed", quality::median(frac)}, {"mismatches", mism},
               {"median_seconds_run", quality::median(secs)}};
+    // The 1st percentile only where every seed has it (older CSVs lack the column).
+    const bool have_p1 = p1.size() == rs.size();
+    j["median_p1_sigma_after"] = have_p1 ? json(quality::median(p1)) : json(nullptr);
     cell_json[k] = j;
     S["cells"].push_back(j);
     md << "| " << k.rho0 << " | " << fmt("%.4f", achieved) << " | " << k.omega0 << " | " << k.n << " | "
@@ -137,7 +143,7 @@ void cells_section(Sweep& w, const Csv& csv) {
        << fmt("%.5f", ci.hi) << "] | " << fmt("%.5f", lo) << ".." << fmt("%.5f", hi) << " | "
        << fmt("%.2f", quality::median(zeta)) << " | " << fmt("%.0f", sz_b) << " -> " << fmt("%.0f", sz_a) << " | "
        << fmt("%.0f", ss_b) << " -> " << fmt("%.0f", ss_a) << " | " << fmt("%.3f", quality::median(frac)) << " | "
-       << fmt("%.0f", mism) << " |\n";
+       << fmt("%.0f", mism) << " | " << (have_p1 ? fmt("%.5f", quality::median(p1)) : std::string("-")) << " |\n";
   }
   md << "\n";
 }
@@ -220,6 +226,104 @@ void orderings_section(Sweep& w) {
     }
     md << "\n";
   }
+}
+
+std::string gfmt(double v) { return std::isnan(v) ? std::string("-") : fmt("%.4g", v); }
+
+void comparisons_section(Sweep& w) {
+  auto& [ok, failed, rho0s, omegas, ns, gens, orders, crits, cell_json, S, md] = w;
+  // 3. The paired comparisons of issue 15, deliverable 6 (sigma0_comparisons.hpp): one
+  //    family over orders, rho0 at matched vertex counts and omega0, every endpoint.
+  const Family f = paired_comparisons(ok, kLevel, kBootstrapResamples, kBootstrapSeed);
+  json J = {{"family", "every (comparison, stratum, endpoint) test of this report's paired comparisons"},
+            {"tests_in_family", f.tests.size()},
+            {"alpha", kAlpha},
+            {"correction", "Holm step-down"},
+            {"test", "Wilcoxon signed-rank, two-sided, zeros dropped, exact p when at most 50 nonzero pairs"},
+            {"effect_size", "Hodges-Lehmann estimate of d = A - B (median of the Walsh averages), percentile-bootstrap "
+                            "interval over pairs; matched-pairs rank-biserial correlation (W+ - W-) / (W+ + W-)"},
+            {"vertex_match", kVertexMatch},
+            {"notes", f.notes},
+            {"tests", json::array()}};
+  for (const auto& t : f.tests)
+    J["tests"].push_back({{"kind", t.kind}, {"a", t.a}, {"b", t.b}, {"stratum", t.stratum}, {"endpoint", t.endpoint},
+                          {"median_vertices_a", t.vertices_a}, {"median_vertices_b", t.vertices_b},
+                          {"pairs", t.pairs}, {"a_better", t.a_better}, {"b_better", t.b_better},
+                          {"median_difference", t.median_difference}, {"hodges_lehmann", t.hodges_lehmann},
+                          {"hl_ci95_lo", t.hl_lo}, {"hl_ci95_hi", t.hl_hi}, {"rank_biserial", t.rank_biserial},
+                          {"w_plus", t.w_plus}, {"w_minus", t.w_minus}, {"p_two_sided", t.p}, {"exact", t.exact},
+                          {"p_holm", t.p_holm}, {"significant", t.p_holm <= kAlpha}});
+  S["comparisons"] = J;
+  if (f.tests.empty() && f.notes.empty()) return;
+  md << "## Paired comparisons (Holm-corrected family)\n\n"
+     << "Endpoints of a run, after exudation: ";
+  for (size_t i = 0; i < kEndpoints.size(); ++i)
+    md << (i ? ", " : "") << kEndpoints[i].name << " (`" << kEndpoints[i].column << "`, "
+       << (kEndpoints[i].higher_is_better ? "higher" : "lower") << " is better)";
+  md << ". The 1st percentile is the nearest-rank one (the k-th smallest sigma, k = ceil(N/100), N the non-degenerate "
+        "cells), decided exactly like the minimum. Comparisons: every pair of orders at equal (rho0, n, omega0), "
+        "paired by seed (the same point set); adjacent rho0 levels at n whose median vertex counts agree within "
+     << fmt("%.0f", 100 * kVertexMatch)
+     << "%, paired by seed (the seed only blocks: the point sets differ); adjacent omega0 levels at equal (rho0, n, "
+        "order), paired by seed (the same point set). d = A - B. Per test: Wilcoxon signed-rank (two-sided, zeros "
+        "dropped, exact p), the Hodges-Lehmann estimate of d with a " << int(kLevel * 100)
+     << "% percentile-bootstrap interval over pairs (" << kBootstrapResamples << " resamples, seed " << kBootstrapSeed
+     << "), the rank-biserial correlation r (+1: A larger in every pair). **Family**: all " << f.tests.size()
+     << " tests of this section; p (Holm) is Holm's step-down adjustment over the family, significant when <= "
+     << kAlpha << " (family-wise error rate " << kAlpha << ").\n\n";
+  for (const auto& n : f.notes) md << "- " << n << "\n";
+  if (!f.notes.empty()) md << "\n";
+  // The answer, per comparison and endpoint: in how many strata A or B is significantly better.
+  md << "### Summary: what is answered\n\n"
+     << "| comparison | A vs B | endpoint | strata | A better (significant) | B better (significant) | not significant | "
+        "median HL over strata | smallest p (Holm) |\n| --- | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+  std::vector<std::tuple<std::string, std::string, std::string, std::string>> keys;
+  std::map<std::tuple<std::string, std::string, std::string, std::string>, std::vector<const PairedTest*>> groups;
+  for (const auto& t : f.tests) {
+    const auto k = std::make_tuple(t.kind, t.a, t.b, t.endpoint);
+    if (!groups.count(k)) keys.push_back(k);
+    groups[k].push_back(&t);
+  }
+  const auto endpoint_name = [](const std::string& c) {
+    for (const auto& e : kEndpoints)
+      if (c == e.column) return std::string(e.name);
+    return c;
+  };
+  S["comparisons"]["summary"] = json::array();
+  for (const auto& k : keys) {
+    const auto& ts = groups[k];
+    size_t a_sig = 0, b_sig = 0;
+    double best = 1;
+    std::vector<double> hl;
+    for (const PairedTest* t : ts) {
+      const bool sig = t->p_holm <= kAlpha;
+      const bool a_up = t->hodges_lehmann > 0 || (t->hodges_lehmann == 0 && t->w_plus > t->w_minus);
+      const bool higher = std::find_if(kEndpoints.begin(), kEndpoints.end(), [&](const Endpoint& e) {
+                            return t->endpoint == e.column;
+                          })->higher_is_better;
+      if (sig) (a_up == higher ? a_sig : b_sig)++;
+      best = std::min(best, t->p_holm);
+      hl.push_back(t->hodges_lehmann);
+    }
+    const auto& [kind, a, b, ep] = k;
+    S["comparisons"]["summary"].push_back({{"kind", kind}, {"a", a}, {"b", b}, {"endpoint", ep}, {"strata", ts.size()},
+                                            {"a_better_significant", a_sig}, {"b_better_significant", b_sig},
+                                            {"median_hodges_lehmann", quality::median(hl)}, {"smallest_p_holm", best}});
+    md << "| " << kind << " | " << a << " vs " << b << " | " << endpoint_name(ep) << " | " << ts.size() << " | "
+       << a_sig << " | " << b_sig << " | " << ts.size() - a_sig - b_sig << " | " << gfmt(quality::median(hl)) << " | "
+       << pfmt(best) << " |\n";
+  }
+  md << "\n### Every test\n\n"
+     << "| comparison | A vs B | held equal | vertices A / B | endpoint | pairs | A / B better | median d | HL [95% "
+        "interval] | r | p | p (Holm) |\n| --- | --- | --- | ---: | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+  for (const auto& t : f.tests)
+    md << "| " << t.kind << " | " << t.a << " vs " << t.b << " | " << t.stratum << " | " << fmt("%.0f", t.vertices_a)
+       << " / " << fmt("%.0f", t.vertices_b) << " | " << endpoint_name(t.endpoint) << " | " << t.pairs << " | "
+       << t.a_better << " / " << t.b_better << " | " << gfmt(t.median_difference) << " | " << gfmt(t.hodges_lehmann)
+       << " [" << gfmt(t.hl_lo) << ", " << gfmt(t.hl_hi) << "] | " << fmt("%+.2f", t.rank_biserial) << " | "
+       << pfmt(t.p) << (t.exact ? "" : " (normal)") << " | "
+       << (t.p_holm <= kAlpha ? "**" + pfmt(t.p_holm) + "**" : pfmt(t.p_holm)) << " |\n";
+  md << "\n";
 }
 
 void trend_section(Sweep& w) {
@@ -445,6 +549,7 @@ Report make_report(const Csv& csv) {
   w.orders = distinct(ok, "order", false), w.crits = distinct(ok, "criterion", false);
   cells_section(w, csv);
   orderings_section(w);
+  comparisons_section(w);
   trend_section(w);
   theory_section(w);
   figures_section(w, rep);

@@ -178,6 +178,12 @@ void work(const Plan& plan, const std::vector<size_t>& mine, int fd) {
           r["slivers_zeta5_after"] = std::to_string(a["slivers"]["dihedral_below_5_deg_true"].get<size_t>());
           r["slivers_sigma001_before"] = std::to_string(b["slivers"]["sigma_below_threshold"].get<size_t>());
           r["slivers_sigma001_after"] = std::to_string(a["slivers"]["sigma_below_threshold"].get<size_t>());
+          const auto p1 = [](const json& stats) {
+            const auto& v = stats["sigma_percentile"]["value"];
+            return v.is_null() ? std::string() : g12(v["value"].get<double>());
+          };
+          r["p1_sigma_before"] = p1(b);
+          r["p1_sigma_after"] = p1(a);
           r["tetrahedra_before"] = std::to_string(b["tetrahedra"].get<size_t>());
           r["tetrahedra_after"] = std::to_string(a["tetrahedra"].get<size_t>());
           r["weights_changed"] = std::to_string(j["weights_changed"].get<size_t>());

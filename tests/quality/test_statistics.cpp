@@ -298,3 +298,65 @@ TEST_CASE("compare_with_degrees decides exactly against irrational thresholds", 
   CHECK(compare_with_degrees({Exact(1, 4), Sign::positive}, 30, T) == Sign::zero);
   CHECK_THROWS(compare_with_degrees({Exact(1, 4), Sign::positive}, 90, T));
 }
+
+namespace {
+
+/// The nearest-rank percentile of sigma by brute force: every cell's exact sign(sigma)
+/// sigma^2, sorted exactly, the k-th with k = ceil(percent N / 100) (computed in rationals).
+Exact brute_percentile_key(const PeriodicMesh& m, int percent, long* rank) {
+  std::vector<Exact> keys;
+  for (const auto& c : m.cells)
+    if (const auto e = tetra_quality<Exact>(m.exact_tetrahedron(c))) keys.push_back(key(*e));
+  std::sort(keys.begin(), keys.end());
+  const Exact want = Exact(percent) * Exact(static_cast<long>(keys.size())) / 100;
+  long k = 1;
+  while (Exact(k) < want) ++k;
+  *rank = k;
+  return keys[static_cast<size_t>(k - 1)];
+}
+
+}  // namespace
+
+TEST_CASE("statistics: the nearest-rank sigma percentile is the exact order statistic", "[quality][statistics]") {
+  std::mt19937_64 g(sliverkit::testing::test_seed("statistics sigma percentile"));
+  // Random and boundary cells; then 300 ulp-nudged copies of a nearly flat sliver, whose
+  // double sigmas are noise at the scale of their spread (only the exact order is right).
+  std::vector<PeriodicMesh> meshes{boundary_mesh(g, 400)};
+  const double e = 0x1p-27;
+  PeriodicMesh flat;
+  for (int k = 0; k < 300; ++k) {
+    std::array<V, 4> t{V{0.2, 0.2, 0.5 + e}, V{0.7, 0.2, 0.5 - e}, V{0.7, 0.7, 0.5 + e}, V{0.2, 0.7, 0.5 - e}};
+    for (auto& p : t)
+      for (double* x : {&p.x, &p.y, &p.z})
+        for (int s = static_cast<int>(g() % 7) - 3; s != 0; s += s > 0 ? -1 : 1) *x = std::nextafter(*x, s > 0 ? 2.0 : -1.0);
+    add_cell(flat, t);
+  }
+  meshes.push_back(flat);
+  for (const auto& m : meshes)
+    for (int percent : {1, 5, 37, 50, 100}) {
+      INFO("cells " << m.cells.size() << ", percent " << percent);
+      StatisticsOptions opt;
+      opt.sigma_percentile = percent;
+      const Statistics s = compute_statistics(m, opt);
+      long rank = 0;
+      const Exact want = brute_percentile_key(m, percent, &rank);
+      CHECK(s.sigma_percentile.percent == percent);
+      CHECK(s.sigma_percentile.rank == rank);
+      REQUIRE(s.sigma_percentile.value.cell >= 0);
+      CHECK(key(*tetra_quality<Exact>(m.exact_tetrahedron(m.cells[static_cast<size_t>(s.sigma_percentile.value.cell)]))) == want);
+      CHECK(s.sigma_percentile.value.exact == want.get_str());
+      if (percent == 100) CHECK(s.sigma_percentile.value.exact == s.sigma.max.exact);
+    }
+  // 1% of fewer than 100 cells is the minimum; the JSON names the definition.
+  PeriodicMesh few;
+  for (int k = 0; k < 5; ++k) add_cell(few, {V{0.1, 0.1, 0.1}, V{0.3 + 0.01 * k, 0.1, 0.1}, V{0.1, 0.3, 0.1}, V{0.1, 0.1, 0.3}});
+  const Statistics s = compute_statistics(few);
+  CHECK(s.sigma_percentile.rank == 1);
+  CHECK(s.sigma_percentile.value.exact == s.sigma.min.exact);
+  const auto j = to_json(s);
+  CHECK(j["sigma_percentile"]["percent"] == 1);
+  CHECK(j["sigma_percentile"]["value"]["value"].get<double>() == s.sigma.min.value);
+  StatisticsOptions bad;
+  bad.sigma_percentile = 0;
+  CHECK_THROWS(compute_statistics(few, bad));
+}

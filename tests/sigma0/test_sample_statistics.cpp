@@ -155,3 +155,85 @@ TEST_CASE("Kendall's tau and the Theil-Sen slope by hand", "[sigma0][statistics]
   const auto t = kendall_trend({1, 1, 2, 2}, {1, 2, 3, 4});
   CHECK(t.tau == Approx(4 / std::sqrt(4.0 * 6)));  // S = 4, 6 pairs, 2 tied in x
 }
+
+TEST_CASE("Hodges-Lehmann estimate: the median of the Walsh averages, by hand", "[sigma0][statistics]") {
+  // {1, 2, 4}: Walsh averages 1, 1.5, 2.5, 2, 3, 4 -> median (2 + 2.5) / 2.
+  CHECK(hodges_lehmann({1, 2, 4}) == 2.25);
+  // {-1, 0, 5}: -1, -0.5, 2, 0, 2.5, 5 -> sorted -1, -0.5, 0, 2, 2.5, 5 -> 1.
+  CHECK(hodges_lehmann({-1, 0, 5}) == 1);
+  CHECK(hodges_lehmann({3}) == 3);
+  CHECK(std::isnan(hodges_lehmann({})));
+  // Shift equivariant and sign-symmetric.
+  CHECK(hodges_lehmann({11, 12, 14}) == 12.25);
+  CHECK(hodges_lehmann({-1, -2, -4}) == -2.25);
+}
+
+TEST_CASE("matched-pairs rank-biserial correlation by hand", "[sigma0][statistics]") {
+  // {1, -2, 3, 4}: ranks 1, 2, 3, 4; W+ = 8, W- = 2 -> (8 - 2) / 10.
+  CHECK(wilcoxon_signed_rank({1, -2, 3, 4}).rank_biserial == Approx(0.6));
+  CHECK(wilcoxon_signed_rank({1, 2, 3}).rank_biserial == 1);
+  CHECK(wilcoxon_signed_rank({-1, -2, 0}).rank_biserial == -1);
+  // {1, 2, -3}: W+ = 3 = W-.
+  CHECK(wilcoxon_signed_rank({1, 2, -3}).rank_biserial == 0);
+  CHECK(wilcoxon_signed_rank({0, 0}).rank_biserial == 0);
+}
+
+TEST_CASE("Holm's step-down adjustment against R's p.adjust(method = \"holm\")", "[sigma0][statistics]") {
+  // p.adjust(c(0.01, 0.04, 0.03, 0.005), "holm") = 0.03 0.06 0.06 0.02
+  const auto a = holm_adjust({0.01, 0.04, 0.03, 0.005});
+  REQUIRE(a.size() == 4);
+  CHECK(a[0] == Approx(0.03));
+  CHECK(a[1] == Approx(0.06));
+  CHECK(a[2] == Approx(0.06));
+  CHECK(a[3] == Approx(0.02));
+  // p.adjust(c(0.5, 0.2, 0.01), "holm") = 0.5 0.4 0.03
+  const auto b = holm_adjust({0.5, 0.2, 0.01});
+  CHECK(b[0] == Approx(0.5));
+  CHECK(b[1] == Approx(0.4));
+  CHECK(b[2] == Approx(0.03));
+  // Capped at 1, monotone in the sorted order; a single p is its own adjustment.
+  const auto c = holm_adjust({0.6, 0.7});
+  CHECK(c[0] == 1);
+  CHECK(c[1] == 1);
+  CHECK(holm_adjust({0.02}) == std::vector<double>{0.02});
+  CHECK(holm_adjust({}).empty());
+  // Never below the raw p.
+  const std::vector<double> raw{0.001, 0.2, 0.049, 0.05, 0.0001, 1, 0.3};
+  const auto adj = holm_adjust(raw);
+  for (size_t i = 0; i < raw.size(); ++i) CHECK(adj[i] >= raw[i]);
+  CHECK_THROWS(holm_adjust({0.1, std::nan("")}));
+  CHECK_THROWS(holm_adjust({1.5}));
+}
+
+TEST_CASE("bootstrap interval of any statistic: deterministic in its seed, exact where it can be", "[sigma0][statistics]") {
+  const auto mean = [](const std::vector<double>& v) {
+    double s = 0;
+    for (double x : v) s += x;
+    return s / static_cast<double>(v.size());
+  };
+  // Resamples of {0, 1}: means 0, 1/2, 1 with probabilities 1/4, 1/2, 1/4, so with 10000
+  // resamples the 2.5% and 97.5% quantiles are 0 and 1.
+  const auto two = bootstrap_interval({0, 1}, mean, 0.95, 10000, 3);
+  CHECK(two.lo == 0);
+  CHECK(two.hi == 1);
+  // The median's interval is this one with the median.
+  const std::vector<double> v{0.031, 0.044, 0.029, 0.050, 0.038, 0.041, 0.027};
+  const auto med = [](const std::vector<double>& x) { return median(x); };
+  const auto g = bootstrap_interval(v, med, 0.95, 5000, 11), m = bootstrap_median_interval(v, 0.95, 5000, 11);
+  CHECK(g.lo == m.lo);
+  CHECK(g.hi == m.hi);
+  // Same seed, same bytes; another seed, another interval (on this sample).
+  const std::vector<double> d{0.004, -0.001, 0.012, 0.003, 0.007, -0.002, 0.009, 0.001, 0.006, 0.010};
+  const auto h1 = bootstrap_interval(d, hodges_lehmann, 0.95, 2000, 5);
+  const auto h2 = bootstrap_interval(d, hodges_lehmann, 0.95, 2000, 5);
+  const auto h3 = bootstrap_interval(d, hodges_lehmann, 0.95, 2000, 6);
+  CHECK(h1.lo == h2.lo);
+  CHECK(h1.hi == h2.hi);
+  CHECK((h1.lo != h3.lo || h1.hi != h3.hi));
+  CHECK(h1.lo <= hodges_lehmann(d));
+  CHECK(h1.hi >= hodges_lehmann(d));
+  CHECK(h1.lo > -0.002);
+  CHECK(h1.hi < 0.012);
+  CHECK(bootstrap_interval({0.3}, hodges_lehmann).lo == 0.3);
+  CHECK(std::isnan(bootstrap_interval({}, hodges_lehmann).lo));
+}
