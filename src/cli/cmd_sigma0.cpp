@@ -84,7 +84,7 @@ void declare_options(CLI::App& sub, sigma0::Options& o) {
   sub.add_option("--omega0", o.omega0, "comma list of Weight Property parameters in (0, 1/2)")->capture_default_str();
   sub.add_option("--n", o.n, "comma list of initial point counts (before refinement)")->capture_default_str();
   sub.add_option("--generator", o.generator, "uniform | jittered | bcc")->capture_default_str();
-  sub.add_option("--order", o.order, "comma list of vertex orders: input, random, worst-first")->capture_default_str();
+  sub.add_option("--order", o.order, "comma list of vertex orders: input, random, worst-first, worst-cell (CGAL's exuder's dynamic queue)")->capture_default_str();
   sub.add_option("--criterion", o.criterion, "comma list of criteria: sigma, zeta")->capture_default_str();
   sub.add_option("--seeds", o.seeds, "K seeds per cell: seed-base .. seed-base+K-1")->capture_default_str();
   sub.add_option("--seed-base", o.seed_base, "first seed")->capture_default_str();

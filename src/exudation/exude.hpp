@@ -19,6 +19,17 @@ enum class Order {
   worst_first,  ///< by the score of the worst incident cell at the start, worst first
   /// BEYOND THE PAPERS: CGAL's exuder's strategy, the worst cell first, dynamically, its
   /// vertices re-pumped upward until no cell improves (vertices may be pumped many times).
+  /// As read in CGAL's Mesh_3/Slivers_exuder.h (pump_vertices, pump_vertex, get_best_weight):
+  /// a priority queue of the cells below the sliver bound (exude_mesh_3's default bound:
+  /// every cell), worst first; the front cell's vertices are tried in turn, the first whose
+  /// best weight (the search upward from its current weight for a strictly larger star
+  /// minimum) exceeds its current weight is pumped, the cells it destroys leave the queue
+  /// and its new cells below the bound enter; a cell none of whose vertices moves is popped.
+  /// Here: every pumping decision is the certified one of the other orders (--check cross /
+  /// exact), the queue's order is a schedule (double scores, ties by cell index, like
+  /// worst-first's), vertices are tried by increasing index (CGAL: the cell's storage order,
+  /// address-dependent), the weight is the one PUMP chooses in the best interval (CGAL: the
+  /// interval's midpoint), and the loop stops after 20 n + 100 tries (CGAL: a time limit).
   worst_cell,
 };
 Order parse_order(const std::string& s);
