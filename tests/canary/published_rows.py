@@ -59,7 +59,8 @@ def canary_sigma0(sk):
         if d.endswith(".regenerating") or not os.path.exists(path):
             continue
         rel = os.path.relpath(path, ROOT)
-        regen = f"experiments/sigma0/regenerate.sh experiments/sigma0/{d}"
+        regen = ("experiments/sigma0/power.sh" if d == "power"
+                 else f"experiments/sigma0/regenerate.sh experiments/sigma0/{d}")
         comments, rows = read_sweep(path)
         ok_rows = sorted((r for r in rows if r["status"] == "ok"),
                          key=lambda r: (int(r["vertices"]), [r[k] for k in ("rho0_target", "omega0", "n", "seed", "order")]))
