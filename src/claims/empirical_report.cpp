@@ -155,10 +155,12 @@ void section(std::ostringstream& md, const StudySummary& s, const EmpiricalOptio
         "meets it too.\n\n";
   md << "| claim | measured | paper constant | gap (orders of magnitude) | status |\n|---|---|---|---|---|\n";
   const double m6 = 0.5 * log10_abs(s.c6.max_ratio2);
-  md << fmt("| 6 max N(z)/N(x) over %ld empty spheres through x in S0 (Voronoi vertices: %.4f; %ld random points of "
-            "Voronoi cells: %.4f) | %.4f | log10 c_T = %.2f | %.1f | %s |\n",
-            s.c6.spheres, sqrt_d(s.c6.max_ratio2_circumcentres), s.c6.sampled, sqrt_d(s.c6.max_ratio2_sampled),
-            std::pow(10, m6), k.log10_cT, k.log10_cT - m6, empirical_status(s, 6).text().c_str());
+  md << fmt("| 6 max N(z)/N(x) over %ld empty spheres through x in S0 (Voronoi vertices: %.4f; %ld vertices of "
+            "Vor(S \\ x) inside Vor(x): %.4f, with the Voronoi vertices the exact maximum over all of Vor(x); %ld "
+            "random points of Voronoi cells: %.4f) | %.4f | log10 c_T = %.2f | %.1f | %s |\n",
+            s.c6.spheres, sqrt_d(s.c6.max_ratio2_circumcentres), s.c6.cavity, sqrt_d(s.c6.max_ratio2_cavity),
+            s.c6.sampled, sqrt_d(s.c6.max_ratio2_sampled), std::pow(10, m6), k.log10_cT, k.log10_cT - m6,
+            empirical_status(s, 6).text().c_str());
   // Claims 7, 8: Del S, the exuded triangulation, and the max over the random ones.
   const auto row78 = [&](const std::string& what, const Exact& r7, const Exact& r8, long cells) {
     const double m7 = 0.5 * log10_abs(r7), m8 = 0.5 * log10_abs(r8);
@@ -274,6 +276,7 @@ void trend_table(std::ostringstream& md, const std::vector<const StudySummary*>&
   row("\\|S0\\| (n uniform)", [](const StudySummary& s) { return fmt("%zu (%zu)", s.points, s.uniform); }, "");
   row("6 max N(z)/N(x)", [](const StudySummary& s) { return fmt("%.4f", sqrt_d(s.c6.max_ratio2)); },
       fmt("10^%.2f", k.log10_cT));
+  row("6 at Voronoi vertices", [](const StudySummary& s) { return fmt("%.4f", sqrt_d(s.c6.max_ratio2_circumcentres)); }, "");
   row("6 at random points of Voronoi cells", [](const StudySummary& s) { return fmt("%.4f", sqrt_d(s.c6.max_ratio2_sampled)); }, "");
   row("7 max Z/L, all triangulations", [](const StudySummary& s) { return fmt("%.4f", sqrt_d(s.max_c7)); },
       fmt("10^%.2f", k.log10_rho1));

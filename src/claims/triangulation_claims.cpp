@@ -9,6 +9,7 @@
 #include "exudation/mesh.hpp"
 #include "geometry/orthosphere.hpp"
 #include "pointsets/generators.hpp"
+#include "triangulation/local_regular.hpp"
 #include "triangulation/periodic_triangulation.hpp"
 #include "triangulation/refine.hpp"
 #include "triangulation/validate.hpp"
@@ -23,6 +24,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <stdexcept>
 
 
@@ -262,6 +264,31 @@ void for_each_claim6_centre(const PeriodicMesh& del, int samples_per_vertex, std
       for (int j = 1; j < 4; ++j) z = z + u[j] * vv[rng.next() % vv.size()];
       visit(static_cast<int>(x), EPoint(Exact(1 / sum) * z), CentreKind::sampled);
     }
+    // The cavity centres: the Delaunay neighbours of x in x's frame (each (vertex, offset) once,
+    // in the order of the incident cells), their Delaunay triangulation (exact), and the cells
+    // whose circumsphere contains x strictly.
+    std::vector<triangulation::LocalWeightedPoint> link;
+    std::set<std::pair<int, Offset>> seen;
+    for (const auto& [ci, i] : incident[x]) {
+      const auto& c = del.cells[ci];
+      for (int j = 0; j < 4; ++j) {
+        if (j == i) continue;
+        const Offset o{c.offset[j][0] - c.offset[i][0], c.offset[j][1] - c.offset[i][1], c.offset[j][2] - c.offset[i][2]};
+        if (seen.insert({c.vertex[j], o}).second) link.push_back({del.points[c.vertex[j]], o, 0.0});
+      }
+    }
+    const auto cells = triangulation::local_regular_cells(link);
+    if (!cells) continue;
+    for (const auto& t : *cells) {
+      std::array<EPoint, 4> p;
+      for (int k = 0; k < 4; ++k) {
+        const auto& lp = link[t[k]];
+        p[k] = EPoint{Exact(lp.x.x) + lp.shift[0], Exact(lp.x.y) + lp.shift[1], Exact(lp.x.z) + lp.shift[2]};
+      }
+      const auto cs = geometry::circumsphere(p[0], p[1], p[2], p[3]);
+      if (!cs || geometry::squared_distance(cs->point, X) >= cs->weight) continue;
+      visit(static_cast<int>(x), cs->point, CentreKind::cavity);
+    }
   }
 }
 
@@ -281,14 +308,16 @@ Claim6Result measure_claim6(const PeriodicMesh& del, const std::vector<Exact>& n
   constexpr double kDelta = 1e-12, kRel = 1e-12;
   std::vector<double> nn2d(nn2.size());
   for (size_t i = 0; i < nn2.size(); ++i) nn2d[i] = nn2[i].get_d() * (1 - kRel);
-  Exact* maxima[3] = {&r.max_ratio2_circumcentres, &r.max_ratio2_midpoints, &r.max_ratio2_sampled};
-  double maxima_d[3] = {0, 0, 0};
+  Exact* maxima[4] = {&r.max_ratio2_circumcentres, &r.max_ratio2_midpoints, &r.max_ratio2_sampled,
+                      &r.max_ratio2_cavity};
+  double maxima_d[4] = {0, 0, 0, 0};
   std::vector<double> d2;
   for_each_claim6_centre(del, samples_per_vertex, seed, [&](int x, const EPoint& z, CentreKind kind) {
     const int k = static_cast<int>(kind);
     ++r.spheres;
     if (kind == CentreKind::voronoi_vertex) ++r.circumspheres;
     if (kind == CentreKind::sampled) ++r.sampled;
+    if (kind == CentreKind::cavity) ++r.cavity;
     Exact nz = -1;
     if (filtered) {
       const double zx = z.x.get_d(), zy = z.y.get_d(), zz = z.z.get_d();
@@ -881,8 +910,9 @@ ClaimCheck claim6() {
   c.title = "Talmor: N(z) <= c_T N(x) for empty spheres through x (real triangulations)";
   c.statement = "Del S with Ratio Property [rho0], (z, Z^2) empty through x in S: N(z) <= c_T N(x), "
                 "c_T = 64 rho0^2 M^c";
-  c.hypotheses = kStudy + "; x a vertex, z its Voronoi vertices (circumcentres), the midpoints of x z, and two seeded random "
-                          "points of the Voronoi cell of x";
+  c.hypotheses = kStudy + "; x a vertex, z its Voronoi vertices (circumcentres), the midpoints of x z, two seeded random "
+                          "points of the Voronoi cell of x, and the vertices of Vor(S \\ {x}) inside Vor(x) (with the "
+                          "Voronoi vertices, the maximum of N(z) over Vor(x))";
   c.steps = {{"empty", "|z - x| <= |z - y| for every Delaunay neighbour y of x", StepKind::inequality, StepRole::step},
              {"as_printed", "N(z) <= c_T N(x), c_T = rho1 / (1 + omega0)", StepKind::inequality, StepRole::conclusion}};
   c.sample = [](Rng& rng, const Context& ctx) { return pick(registry_data(ctx.rho0, ctx.omega0).c6, rng); };

@@ -86,15 +86,26 @@ struct Claim6Result {
   long sampled = 0;            ///< of which z a seeded random point of the Voronoi cell of x
   Exact max_ratio2_sampled = 0;
   Exact max_ratio2_midpoints = 0;  ///< z the midpoint of x and one of its Voronoi vertices
+  long cavity = 0;                 ///< of which z a vertex of Vor(S \ {x}) inside Vor(x)
+  Exact max_ratio2_cavity = 0;
 };
 /// The centre z of an empty sphere through x (x a vertex of S0 at offset 0, z in x's frame).
-enum class CentreKind { voronoi_vertex, midpoint, sampled };
+enum class CentreKind { voronoi_vertex, midpoint, sampled, cavity };
 /// Calls visit(x, z, kind) for every vertex x of S0 and every z in Vor(x):
 ///  - the Voronoi vertices of x (the circumcentres of the cells at x, one per incident cell);
 ///  - the midpoints of x and each of them;
 ///  - samples_per_vertex seeded random points z = (u0 x + u1 v1 + u2 v2 + u3 v3) / sum u,
 ///    v1..v3 random Voronoi vertices of x and u0..u3 random integers in [1, 2^16] (exact:
-///    Vor(x) is convex, bounded, and contains x and its vertices, so z is in Vor(x)).
+///    Vor(x) is convex, bounded, and contains x and its vertices, so z is in Vor(x));
+///  - the cavity centres: the vertices of Vor(S \ {x}) inside Vor(x), i.e. the circumcentres
+///    of the cells of Del(neighbours of x) whose circumsphere contains x (the cells that fill
+///    the star of x once x is removed; triangulation/local_regular, exact).  With the Voronoi
+///    vertices they contain the maximum of N(z) over all of Vor(x): in Vor(x), N(z) is the
+///    distance to the nearest point of S \ {x}; on the boundary of Vor(x) it equals |z - x|,
+///    largest at a vertex; inside, within each cell of Vor(S \ {x}) it is the distance to that
+///    cell's site, convex, so its maximum over a piece is at a vertex of the piece, and the
+///    vertices of the pieces are the vertices of Vor(S \ {x}) inside Vor(x) or points of the
+///    boundary (where N(z) = |z - x| <= the largest Voronoi vertex distance).
 /// Same seed, same centres in the same order.
 void for_each_claim6_centre(const PeriodicMesh& delaunay, int samples_per_vertex, std::uint64_t seed,
                             const std::function<void(int x, const geometry::Vec3<Exact>& z, CentreKind kind)>& visit);

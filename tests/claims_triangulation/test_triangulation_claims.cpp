@@ -181,7 +181,8 @@ TEST_CASE("Claim 6: N(z) from Delaunay neighbours equals brute force over S, bel
   const auto& s = tiny_study();
   const auto& m = s.delaunay;
   const auto r = measure_claim6(m, s.nn2, 3, 7);
-  CHECK(r.spheres == 8 * static_cast<long>(m.cells.size()) + 3 * static_cast<long>(m.points.size()));
+  CHECK(r.cavity > 0);
+  CHECK(r.spheres == 8 * static_cast<long>(m.cells.size()) + 3 * static_cast<long>(m.points.size()) + r.cavity);
   CHECK(r.sampled == 3 * static_cast<long>(m.points.size()));
   CHECK(r.max_ratio2 >= r.max_ratio2_sampled);
   // At a circumcentre, N(z) = Z and N(x) <= an edge <= 2Z: the ratio is at least 1/2.
@@ -427,6 +428,45 @@ TEST_CASE("Claim 6: random points of Voronoi cells are in Vor(x), N(z) agrees wi
   CHECK(r.max_ratio2_sampled >= brute_max);
 }
 
+TEST_CASE("Claim 6: the Voronoi vertices and the vertices of Vor(S \\ x) inside Vor(x) bound N(z) over all of Vor(x)",
+          "[claims_triangulation][claim6]") {
+  const auto& s = tiny_study();
+  const auto& m = s.delaunay;
+  sliverkit::claims::EdgeGraph g(m.points.size());
+  add_triangulation_edges(g, m);
+  const std::uint64_t seed = sliverkit::testing::test_seed("claim6 cavity bound", 11);
+  // Per vertex x: the bound (max over its Voronoi vertices and cavity centres) and the maximum at
+  // 200 random points of Vor(x) and the midpoints.
+  std::vector<Exact> bound(m.points.size(), Exact(-1)), vertices_only(m.points.size(), Exact(-1)),
+      others(m.points.size(), Exact(-1));
+  long cavity = 0;
+  for_each_claim6_centre(m, 200, seed, [&](int x, const Vec3<Exact>& z, CentreKind k) {
+    const Exact ratio2 = claim6_nz2(z, m, x, g) / s.nn2[x];
+    if (k == CentreKind::cavity) {
+      ++cavity;
+      // z is in Vor(x) (x a nearest point of S), and N(z) is its sphere's radius, by brute force.
+      const auto d = all_distances2(m, z);
+      CHECK(sliverkit::geometry::squared_distance(z, pt(m, x, Offset{0, 0, 0})) <= d[0]);
+      CHECK(claim6_nz2(z, m, x, g) == d[1]);
+    }
+    if (k == CentreKind::voronoi_vertex || k == CentreKind::cavity) bound[x] = std::max(bound[x], ratio2);
+    if (k == CentreKind::voronoi_vertex) vertices_only[x] = std::max(vertices_only[x], ratio2);
+    if (k == CentreKind::sampled || k == CentreKind::midpoint) others[x] = std::max(others[x], ratio2);
+  });
+  CHECK(cavity > 0);
+  long raised = 0, sampled_above_vertices = 0;
+  for (size_t x = 0; x < m.points.size(); ++x) {
+    INFO("vertex " << x);
+    CHECK(others[x] <= bound[x]);  // no point of Vor(x) tried beats the bound
+    if (bound[x] > vertices_only[x]) ++raised;
+    if (others[x] > vertices_only[x]) ++sampled_above_vertices;
+  }
+  // The interior maxima matter: random points alone beat the Voronoi vertices somewhere, and the
+  // cavity centres raise the maximum there.
+  CHECK(sampled_above_vertices > 0);
+  CHECK(raised >= sampled_above_vertices);
+}
+
 TEST_CASE("the double and interval filters change nothing: Claims 6, 7, 8 and the Sliver Theorem filtered = exact",
           "[claims_triangulation][filters]") {
   const auto& s = tiny_study();
@@ -438,6 +478,7 @@ TEST_CASE("the double and interval filters change nothing: Claims 6, 7, 8 and th
   CHECK(f6.max_ratio2_circumcentres == e6.max_ratio2_circumcentres);
   CHECK(f6.max_ratio2_midpoints == e6.max_ratio2_midpoints);
   CHECK(f6.max_ratio2_sampled == e6.max_ratio2_sampled);
+  CHECK(f6.max_ratio2_cavity == e6.max_ratio2_cavity);
   CHECK(e6.max_ratio2_midpoints > 0);
   for (const auto& t : s.weighted) {
     INFO(t.label);
