@@ -214,10 +214,28 @@ ClaimCheck claim03() {
 }
 
 // ---------------------------------------------------------------- Claim 4 (Section 4)
+/// Fig. 6 at a vertex of a triangle with normal n, in-edge e1 and out-edge e2: the perpendicular
+/// bisectors k, l of the edges run along tk = n x e1, tl = n x e2, and d = z - x is
+/// (an tk + bn tl) / Gram (Gram = Tkk Tll - Tkl^2 > 0), so z lies in the sector of k, l between
+/// sgn(an) tk and sgn(bn) tl.
+struct BisectorFrame {
+  Exact dk, dl;    ///< d.tk, d.tl
+  Exact Tkk, Tll;  ///< |tk|^2, |tl|^2
+  Exact an, bn;    ///< d's coordinates along tk, tl, times the Gram determinant
+};
+BisectorFrame bisector_frame(const Vec3<Exact>& n, const Vec3<Exact>& e1, const Vec3<Exact>& e2, const Vec3<Exact>& d) {
+  const Vec3<Exact> tk = cross(n, e1), tl = cross(n, e2);
+  BisectorFrame f{dot(d, tk), dot(d, tl), squared_norm(tk), squared_norm(tl), 0, 0};
+  const Exact Tkl = dot(tk, tl);
+  f.an = f.dk * f.Tll - f.dl * Tkl;
+  f.bn = f.dl * f.Tkk - f.dk * Tkl;
+  return f;
+}
+
 /// The repaired parallelogram step of Claim 4 (paper-constants/ERRATA.md, E3), decided exactly
 /// on the triangle tri (Weight Property [omega0] holds) with circumcentre x and orthocentre z = x + d,
 /// X2 = X^2.  At a vertex v with edges e1 = v - u (in) and e2 = w - v (out), the perpendicular
-/// bisectors k, l of the edges run along tk = n x e1, tl = n x e2 (n the normal); with d = a tk + b tl
+/// bisectors k, l of the edges run along tk = n x e1, tl = n x e2 (bisector_frame); with d = a tk + b tl
 /// the sector of k, l that contains z lies between sgn(a) tk and sgn(b) tl and has cosine
 /// cos 2phi = sgn(a) sgn(b) e1.e2 / (|e1||e2|): for sgn(a) sgn(b) >= 0 it is the angle between e1 and e2,
 /// pi - psi_v.  Then z is the far vertex of the parallelogram of the strips between k, l and their
@@ -238,13 +256,10 @@ void evaluate_e3_repair(const WPoint* const tri[3], const Vec3<Exact>& d, const 
   for (int v = 1; v <= 3; ++v) {  // q, r, p: the paper's pair (pq, qr) first
     const WPoint &a = *tri[(v + 2) % 3], &b = *tri[v % 3], &c = *tri[(v + 1) % 3];
     const Vec3<Exact> e1 = b.point - a.point, e2 = c.point - b.point;
-    const Vec3<Exact> tk = cross(n, e1), tl = cross(n, e2);
-    const Exact dk = dot(d, tk), dl = dot(d, tl), Tkk = squared_norm(tk), Tll = squared_norm(tl),
-                Tkl = dot(tk, tl);
-    const Exact an = dk * Tll - dl * Tkl, bn = dl * Tkk - dk * Tkl;  // d = (an tk + bn tl) / Gram
-    if (sgn(an) * sgn(bn) < 0) continue;                              // the sector of angle psi_v
-    const Exact cc = dot(e1, e2), M = squared_norm(e1) * squared_norm(e2);  // cos 2phi = cc / sqrt(M)
+    const BisectorFrame f = bisector_frame(n, e1, e2, d);
+    if (sgn(f.an) * sgn(f.bn) < 0) continue;  // the sector of angle psi_v
     const Exact e1sq = squared_norm(e1), e2sq = squared_norm(e2);
+    const Exact cc = dot(e1, e2), M = e1sq * e2sq;  // cos 2phi = cc / sqrt(M)
     const Exact dw1 = a.weight - b.weight, dw2 = b.weight - c.weight;
     const Exact W1 = dw1 * dw1 / (4 * e1sq), W2 = dw2 * dw2 / (4 * e2sq);  // squared strip widths
     const Exact Wsq = std::max(W1, W2);
@@ -366,10 +381,7 @@ ClaimCheck claim04() {
     // The parallelogram of k, k^ (edge pq) and l, l^ (edge qr), Fig. 6.
     const Vec3<Exact> n = cross(q.point - p.point, r.point - p.point);
     const Vec3<Exact> e1 = q.point - p.point, e2 = r.point - q.point;
-    const Vec3<Exact> tk = cross(n, e1), tl = cross(n, e2);
-    const Exact dk = dot(d, tk), dl = dot(d, tl), Tkk = squared_norm(tk), Tll = squared_norm(tl),
-                Tkl = dot(tk, tl);
-    const Exact an = dk * Tll - dl * Tkl, bn = dl * Tkk - dk * Tkl;  // d = a tk + b tl, times Gram
+    const auto [dk, dl, Tkk, Tll, an, bn] = bisector_frame(n, e1, e2, d);
     if (sgn(d2) == 0 || sgn(an) == 0 || sgn(bn) == 0) {
       out[7] = out[8] = out[9] = na();  // z on k or l: no parallelogram
     } else {
