@@ -268,23 +268,24 @@ void for_each_claim6_centre(const PeriodicMesh& del, int samples_per_vertex, std
     // in the order of the incident cells), their Delaunay triangulation (exact), and the cells
     // whose circumsphere contains x strictly.
     std::vector<triangulation::LocalWeightedPoint> link;
+    std::vector<int> link_vertex;  // link[k] is the copy of vertex link_vertex[k] at link[k].shift
     std::set<std::pair<int, Offset>> seen;
     for (const auto& [ci, i] : incident[x]) {
       const auto& c = del.cells[ci];
       for (int j = 0; j < 4; ++j) {
         if (j == i) continue;
         const Offset o{c.offset[j][0] - c.offset[i][0], c.offset[j][1] - c.offset[i][1], c.offset[j][2] - c.offset[i][2]};
-        if (seen.insert({c.vertex[j], o}).second) link.push_back({del.points[c.vertex[j]], o, 0.0});
+        if (seen.insert({c.vertex[j], o}).second) {
+          link.push_back({del.points[c.vertex[j]], o, 0.0});
+          link_vertex.push_back(c.vertex[j]);
+        }
       }
     }
     const auto cells = triangulation::local_regular_cells(link);
     if (!cells) continue;
     for (const auto& t : *cells) {
       std::array<EPoint, 4> p;
-      for (int k = 0; k < 4; ++k) {
-        const auto& lp = link[t[k]];
-        p[k] = EPoint{Exact(lp.x.x) + lp.shift[0], Exact(lp.x.y) + lp.shift[1], Exact(lp.x.z) + lp.shift[2]};
-      }
+      for (int k = 0; k < 4; ++k) p[k] = at(del, link_vertex[t[k]], link[t[k]].shift);
       const auto cs = geometry::circumsphere(p[0], p[1], p[2], p[3]);
       if (!cs || geometry::squared_distance(cs->point, X) >= cs->weight) continue;
       visit(static_cast<int>(x), cs->point, CentreKind::cavity);
@@ -1068,27 +1069,26 @@ ClaimCheck claim10or11(int number) {
   };
   c.evaluate = [nu](const Configuration& cf, const Context& ctx, std::vector<StepOutcome>& out) {
     const RegistryData& d = registry_data(ctx.rho0, ctx.omega0);
+    // The shortest and longest edge of G at p; the shortest is N(p) (the nearest-neighbour edge is
+    // in Del S, so in G).
+    Exact lo = -1, hi = -1;
+    for (const auto& y : cf.others) {
+      const Exact d2 = geometry::squared_distance(cf.points[0].point, y.point);
+      if (lo < 0 || d2 < lo) lo = d2;
+      if (hi < 0 || d2 > hi) hi = d2;
+    }
     if (nu) {
-      Exact lo = -1, hi = -1;
-      for (const auto& y : cf.others) {
-        const Exact d2 = geometry::squared_distance(cf.points[0].point, y.point);
-        if (lo < 0 || d2 < lo) lo = d2;
-        if (hi < 0 || d2 > hi) hi = d2;
-      }
       out[0] = astronomic_le(0.5 * log10_ratio(hi, lo), d.lo_log10_log10_nu0);
     } else {
       out[0] = astronomic_le(std::log10(static_cast<double>(cf.others.size())), d.lo_log10_log10_delta0);
-      // E9: min |r - r'|^2 over pairs of neighbours, N(p)^2 the nearest neighbour (an edge of Del S, in G).
-      Exact np = -1, sep = -1;
-      for (size_t i = 0; i < cf.others.size(); ++i) {
-        const Exact a = geometry::squared_distance(cf.points[0].point, cf.others[i].point);
-        if (np < 0 || a < np) np = a;
+      // E9: min |r - r'|^2 over pairs of neighbours of p, against N(p)^2 = lo.
+      Exact sep = -1;
+      for (size_t i = 0; i < cf.others.size(); ++i)
         for (size_t j = i + 1; j < cf.others.size(); ++j) {
           const Exact b = geometry::squared_distance(cf.others[i].point, cf.others[j].point);
           if (sep < 0 || b < sep) sep = b;
         }
-      }
-      if (sep > 0) out[1] = astronomic_le(0.5 * log10_ratio(np, sep), d.lo_log10_log10_nu0);
+      if (sep > 0) out[1] = astronomic_le(0.5 * log10_ratio(lo, sep), d.lo_log10_log10_nu0);
     }
   };
   return c;
