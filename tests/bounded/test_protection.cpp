@@ -11,6 +11,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
+#include <random>
+
 using namespace sliverkit;
 using bounded::Surface;
 
@@ -43,4 +46,37 @@ TEST_CASE("bounded: a sharp wedge defeats bisection and the cap says so", "[boun
   bounded::PipelineOptions o;
   o.max_splits = 300;
   CHECK_THROWS_AS(bounded::run_pipeline(bounded::check_surface(testing::wedge(5.0)), o), bounded::SurfaceError);
+}
+
+TEST_CASE("bounded: BoxGrid returns a superset, with boxes far larger than the grid", "[bounded]") {
+  // Issue 16: the equator sphere of a needle triangle can be 10^5 times the model; a query or
+  // an insertion then looped over (2R/h)^3 cells.  Large boxes go to a list every query visits.
+  const auto seed = testing::test_seed("bounded grid");
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-1, 1);
+  bounded::BoxGrid grid(0.05);
+  std::vector<bounded::Box> boxes;
+  for (int i = 0; i < 400; ++i) {
+    const geometry::Vec3<double> c{u(rng), u(rng), u(rng)};
+    // radii from 0 to 10^6: most small, some enormous
+    const double r = i % 50 == 0 ? std::pow(10.0, 6 * (u(rng) + 1) / 2) : std::abs(u(rng)) * 0.1;
+    boxes.push_back({{c.x - r, c.y - r, c.z - r}, {c.x + r, c.y + r, c.z + r}});
+    grid.insert(i, boxes.back());
+  }
+  const auto meets = [](const bounded::Box& a, const bounded::Box& b) {
+    return a.lo.x <= b.hi.x && b.lo.x <= a.hi.x && a.lo.y <= b.hi.y && b.lo.y <= a.hi.y && a.lo.z <= b.hi.z &&
+           b.lo.z <= a.hi.z;
+  };
+  for (int q = 0; q < 300; ++q) {
+    const geometry::Vec3<double> c{u(rng), u(rng), u(rng)};
+    const double r = q % 30 == 0 ? 1e7 : std::abs(u(rng)) * 0.2;
+    const bounded::Box b{{c.x - r, c.y - r, c.z - r}, {c.x + r, c.y + r, c.z + r}};
+    std::vector<int> seen(boxes.size(), 0);
+    grid.query(b, [&](int id) { ++seen[id]; });
+    for (size_t i = 0; i < boxes.size(); ++i) {
+      INFO("seed " << seed << " query " << q << " box " << i);
+      CHECK(seen[i] <= 1);  // once at most
+      if (meets(boxes[i], b)) CHECK(seen[i] == 1);
+    }
+  }
 }
