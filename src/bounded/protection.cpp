@@ -27,18 +27,59 @@ Interval to_iv(const Exact& q) {
   return Interval(lo, hi);
 }
 
-/// An equator sphere with its interval enclosure (for filtered tests).
+FilteredSphere filtered(const Sphere<Exact>& s);
+
+}  // namespace
+
 struct FilteredSphere {
-  Sphere<Exact> exact;
   Interval cx, cy, cz, r2;
   Vec3<double> centre;
-  double radius;  ///< an upper bound of the radius
+  double radius = 0;  ///< an upper bound of the radius
+  const Sphere<Exact>& exact() const {
+    if (!exact_) exact_ = geometry::circumcircle(corners_[0], corners_[1], corners_[2]).value();
+    return *exact_;
+  }
+  void set_exact(const Sphere<Exact>& s) { exact_ = s; }
+  void set_corners(const Vec3<double>& a, const Vec3<double>& b, const Vec3<double>& c) {
+    corners_ = {to_exact(a), to_exact(b), to_exact(c)};
+  }
+
+ private:
+  static Vec3<Exact> to_exact(const Vec3<double>& p) { return {Exact(p.x), Exact(p.y), Exact(p.z)}; }
+  mutable std::optional<Sphere<Exact>> exact_;
+  std::array<Vec3<Exact>, 3> corners_;  ///< of the triangle whose equator sphere this is (if not set)
 };
 
-FilteredSphere filtered(const Sphere<Exact>& s) {
-  FilteredSphere f{s, to_iv(s.point.x), to_iv(s.point.y), to_iv(s.point.z), to_iv(s.weight), {}, 0};
-  f.centre = {s.point.x.get_d(), s.point.y.get_d(), s.point.z.get_d()};
+namespace {
+
+void set_enclosure(FilteredSphere& f) {
+  f.centre = {CGAL::to_double(f.cx), CGAL::to_double(f.cy), CGAL::to_double(f.cz)};
   f.radius = std::sqrt(std::max(0.0, f.r2.sup())) * (1 + 1e-12) + 1e-300;
+}
+
+/// The sphere s with its enclosure (the exact value known).
+FilteredSphere filtered(const Sphere<Exact>& s) {
+  FilteredSphere f;
+  f.cx = to_iv(s.point.x), f.cy = to_iv(s.point.y), f.cz = to_iv(s.point.z), f.r2 = to_iv(s.weight);
+  f.set_exact(s);
+  set_enclosure(f);
+  return f;
+}
+
+/// The equator sphere of triangle t: enclosure by interval arithmetic on the three corners
+/// (outward rounding: it contains the exact value); the exact sphere only when a test needs it.
+/// A nearly collinear triangle, whose interval normal may vanish, gets its exact sphere at once.
+FilteredSphere filtered_equator(const std::vector<Vec3<double>>& points, const Triangle& t) {
+  const auto iv = [&](int v) {
+    const auto& p = points[v];
+    return Vec3<Interval>{Interval(p.x), Interval(p.y), Interval(p.z)};
+  };
+  const auto s = geometry::circumcircle(iv(t[0]), iv(t[1]), iv(t[2]));
+  if (!s) return filtered(equator_sphere(points, t));
+  FilteredSphere f;
+  f.cx = s->point.x, f.cy = s->point.y, f.cz = s->point.z, f.r2 = s->weight;
+  f.set_corners(points[t[0]], points[t[1]], points[t[2]]);
+  set_enclosure(f);
   return f;
 }
 
@@ -48,8 +89,9 @@ Sign power_sign(const FilteredSphere& s, const Vec3<double>& x, double w = 0) {
   const Interval p = dx * dx + dy * dy + dz * dz - s.r2 - Interval(w);
   const Sign fs = sign_of(p);
   if (fs != Sign::uncertain) return fs;
-  const Vec3<Exact> d = exact(x) - s.exact.point;
-  return sign_of(Exact(squared_norm(d) - s.exact.weight - Exact(w)));
+  const Sphere<Exact>& e = s.exact();
+  const Vec3<Exact> d = exact(x) - e.point;
+  return sign_of(Exact(squared_norm(d) - e.weight - Exact(w)));
 }
 
 bool incident(const Triangle& t, int v) { return t[0] == v || t[1] == v || t[2] == v; }
@@ -83,26 +125,25 @@ Sphere<Exact> equator_sphere(const std::vector<Vec3<double>>& points, const Tria
 EquatorSpheres::EquatorSpheres(const std::vector<Vec3<double>>& points, const std::vector<Triangle>& triangles)
     : points_(points), triangles_(triangles) {
   spheres_.reserve(triangles.size());
-  for (const auto& t : triangles) spheres_.push_back(equator_sphere(points, t));
+  for (const auto& t : triangles) spheres_.push_back(filtered_equator(points, t));
   build_grid();
 }
 
+EquatorSpheres::~EquatorSpheres() = default;
+EquatorSpheres::EquatorSpheres(EquatorSpheres&&) noexcept = default;
+
+size_t EquatorSpheres::size() const { return spheres_.size(); }
+const Sphere<Exact>& EquatorSpheres::sphere(int t) const { return spheres_[t].exact(); }
+
 void EquatorSpheres::build_grid() {
-  radius_.clear();
   std::vector<double> diam;
-  for (const auto& s : spheres_) {
-    radius_.push_back(filtered(s).radius);
-    diam.push_back(2 * radius_.back());
-  }
+  for (const auto& s : spheres_) diam.push_back(2 * s.radius);
   if (!diam.empty()) {
     std::nth_element(diam.begin(), diam.begin() + diam.size() / 2, diam.end());
     h_ = std::max(diam[diam.size() / 2], 1e-300);
   }
   grid_ = std::make_unique<BoxGrid>(h_);
-  for (size_t t = 0; t < spheres_.size(); ++t) {
-    const auto f = filtered(spheres_[t]);
-    grid_->insert(static_cast<int>(t), around(f.centre, f.radius));
-  }
+  for (size_t t = 0; t < spheres_.size(); ++t) grid_->insert(static_cast<int>(t), around(spheres_[t].centre, spheres_[t].radius));
 }
 
 SphereShiftReport EquatorSpheres::shift_outward() {
@@ -113,7 +154,7 @@ SphereShiftReport EquatorSpheres::shift_outward() {
   double shift_sum = 0;
   for (size_t t = 0; t < spheres_.size(); ++t) {
     const Triangle& tr = triangles_[t];
-    const Sphere<Exact> s0 = spheres_[t];
+    const Sphere<Exact> s0 = spheres_[t].exact();
     const Vec3<Exact> a = exact(points_[tr[0]]);
     const Vec3<Exact> n = cross(exact(points_[tr[1]]) - a, exact(points_[tr[2]]) - a);
     const Exact n2 = squared_norm(n);
@@ -121,7 +162,7 @@ SphereShiftReport EquatorSpheres::shift_outward() {
     Exact s_max(std::sqrt(std::max(0.0, to_iv(Exact(s0.weight / n2)).inf())) * (1 - 1e-9));
     if (s_max * s_max * n2 > s0.weight) s_max = 0;
     // Vertices inside any sphere with 0 <= s <= s_max are within (1 + sqrt 2) R of c.
-    const double reach = (1 + std::sqrt(2.0)) * radius_[t] * (1 + 1e-9) + 1e-300;
+    const double reach = (1 + std::sqrt(2.0)) * spheres_[t].radius * (1 + 1e-9) + 1e-300;
     const Vec3<double> cd{s0.point.x.get_d(), s0.point.y.get_d(), s0.point.z.get_d()};
     Exact s_limit = 2 * s_max;  // the smallest s at which an outer-side vertex reaches the sphere
     pg.query(around(cd, reach), [&](int q) {
@@ -135,7 +176,7 @@ SphereShiftReport EquatorSpheres::shift_outward() {
     });
     const Exact s = std::min(s_max, Exact(s_limit / 2));
     if (sgn(s) > 0) {
-      spheres_[t] = Sphere<Exact>{s0.point + s * n, Exact(s0.weight + s * s * n2)};
+      spheres_[t] = filtered(Sphere<Exact>{s0.point + s * n, Exact(s0.weight + s * s * n2)});
       ++rep.shifted;
       if (s == s_max) ++rep.at_most;
       shift_sum += std::sqrt(to_iv(Exact(s * s * n2 / s0.weight)).inf());
@@ -151,22 +192,27 @@ int EquatorSpheres::containing(const Vec3<double>& x, int self) const {
   grid_->query(Box{x, x}, [&](int t) {
     if (self >= 0 && incident(triangles_[t], self)) return;
     if (found >= 0 && t > found) return;
-    if (power_sign(filtered(spheres_[t]), x) != Sign::positive) found = t;
+    if (power_sign(spheres_[t], x) != Sign::positive) found = t;
   });
   return found;
 }
 
 Exact EquatorSpheres::min_power(const Vec3<double>& x, int self, const Exact& bound) const {
   Exact best = bound;
-  const double reach = std::sqrt(std::max(0.0, to_iv(bound).sup())) * (1 + 1e-12) + 1e-300;
+  double best_sup = to_iv(bound).sup();
+  const double reach = std::sqrt(std::max(0.0, best_sup)) * (1 + 1e-12) + 1e-300;
   grid_->query(around(x, reach), [&](int t) {
     if (self >= 0 && incident(triangles_[t], self)) return;
-    const FilteredSphere f = filtered(spheres_[t]);
+    const FilteredSphere& f = spheres_[t];
     const Interval dx = Interval(x.x) - f.cx, dy = Interval(x.y) - f.cy, dz = Interval(x.z) - f.cz;
     const Interval p = dx * dx + dy * dy + dz * dz - f.r2;
-    if (p.inf() >= to_iv(best).sup()) return;
-    const Exact e = Exact(squared_norm(exact(x) - f.exact.point) - f.exact.weight);
-    if (e < best) best = e;
+    if (p.inf() >= best_sup) return;
+    const Sphere<Exact>& e = f.exact();
+    const Exact power = Exact(squared_norm(exact(x) - e.point) - e.weight);
+    if (power < best) {
+      best = power;
+      best_sup = to_iv(best).sup();
+    }
   });
   return best;
 }
@@ -176,7 +222,7 @@ std::vector<std::pair<int, int>> unprotected_triangles(const std::vector<Vec3<do
   const BoxGrid grid = point_grid(points);
   std::vector<std::pair<int, int>> out;
   for (size_t t = 0; t < triangles.size(); ++t) {
-    const FilteredSphere f = filtered(equator_sphere(points, triangles[t]));
+    const FilteredSphere f = filtered_equator(points, triangles[t]);
     int worst = -1;
     grid.query(around(f.centre, f.radius), [&](int q) {
       if (incident(triangles[t], q) || (worst >= 0 && q > worst)) return;
@@ -341,8 +387,32 @@ ConformityReport certify_conformity(const std::vector<Vec3<double>>& points, con
   for (double w : weights) wmax = std::max(wmax, w);
   const BoxGrid grid = point_grid(points);
   const auto wp = [&](int v) { return geometry::WeightedPoint<Exact>{exact(points[v]), Exact(weights[v])}; };
+  const auto iwp = [&](int v) {
+    const auto& p = points[v];
+    return geometry::WeightedPoint<Interval>{{Interval(p.x), Interval(p.y), Interval(p.z)}, Interval(weights[v])};
+  };
   for (size_t ti = 0; ti < triangles.size(); ++ti) {
     const auto& t = triangles[ti];
+    // Filter: the weighted equator sphere (s = 0) by interval arithmetic on the inputs, with
+    // every other vertex certainly outside it: certified, at the equator, strictly.
+    if (const auto ioc = geometry::orthocircle(iwp(t[0]), iwp(t[1]), iwp(t[2]))) {
+      const auto& c = ioc->point;
+      const double rho = std::sqrt(std::max(0.0, ioc->weight.sup()));
+      const double slack = std::max({c.x.sup() - c.x.inf(), c.y.sup() - c.y.inf(), c.z.sup() - c.z.inf()});
+      const double reach = (rho + std::sqrt(wmax) + slack) * (1 + 1e-9) + 1e-300;
+      const Vec3<double> cd{CGAL::to_double(c.x), CGAL::to_double(c.y), CGAL::to_double(c.z)};
+      bool certain = true;
+      grid.query(around(cd, reach), [&](int q) {
+        if (!certain || incident(t, q)) return;
+        const Interval dx = Interval(points[q].x) - c.x, dy = Interval(points[q].y) - c.y, dz = Interval(points[q].z) - c.z;
+        if (!((dx * dx + dy * dy + dz * dz - ioc->weight - Interval(weights[q])).inf() > 0)) certain = false;
+      });
+      if (certain) {
+        ++r.certified;
+        ++r.at_equator;
+        continue;
+      }
+    }
     const auto oc = geometry::orthocircle(wp(t[0]), wp(t[1]), wp(t[2]));
     bool certified = false, at_equator = false, strict = false;
     if (oc) {

@@ -37,9 +37,17 @@ struct SphereShiftReport {
   double mean_shift = 0;              ///< mean of s |n| / R over the triangles
 };
 
+/// A protecting sphere with an interval enclosure of its centre and squared radius (for the
+/// filtered tests) and its exact value, constructed on first use (most tests are decided by the
+/// enclosure alone; constructing every exact equator sphere in rationals was a large part of X).
+/// Not thread-safe: the exact value is cached on first use.
+struct FilteredSphere;
+
 class EquatorSpheres {
  public:
   EquatorSpheres(const std::vector<Vec3<double>>& points, const std::vector<Triangle>& triangles);
+  ~EquatorSpheres();
+  EquatorSpheres(EquatorSpheres&&) noexcept;
 
   /// A triangle whose equator sphere contains x (strictly inside or on it), or -1.  Triangles
   /// incident to vertex `self` are skipped (-1: none skipped).  Exact.
@@ -62,14 +70,14 @@ class EquatorSpheres {
   /// of the run certifies every boundary triangle exactly (certify_conformity).
   SphereShiftReport shift_outward();
 
-  size_t size() const { return spheres_.size(); }
-  const Sphere<Exact>& sphere(int t) const { return spheres_[t]; }
+  size_t size() const;
+  /// The exact sphere of triangle t.
+  const Sphere<Exact>& sphere(int t) const;
 
  private:
   const std::vector<Vec3<double>>& points_;
   const std::vector<Triangle>& triangles_;
-  std::vector<Sphere<Exact>> spheres_;
-  std::vector<double> radius_;  ///< upper bound of the radius, double
+  std::vector<FilteredSphere> spheres_;
   double h_ = 1;
   std::unique_ptr<BoxGrid> grid_;
   void build_grid();
