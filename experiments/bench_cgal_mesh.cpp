@@ -7,6 +7,17 @@
 // Usage: bench_cgal_mesh SURFACE [--target-vertices N | --size S] [--ratio 2]
 //                        [--facet-angle 25] [--facet-distance D] [--perturb]
 //                        [--time-limit 0] [--sliver-bound 0] [--seed 0]
+//        bench_cgal_mesh SURFACE --from-mesh MESH [--time-limit 0] [--sliver-bound 0]
+//   --from-mesh (issue 16, deliverable 3): no make_mesh_3; exude_mesh_3 runs on MESH, a
+//            tetrahedral mesh `sliverkit mesh` wrote (its R.mesh, Medit: Vertices and
+//            Tetrahedra), with SURFACE its boundary.off, so that both exuders start from
+//            identical input.  The triangulation is CGAL's regular triangulation of MESH's
+//            points (weights 0, i.e. their Delaunay triangulation, which is MESH itself: R is
+//            a conforming Delaunay mesh); every tetrahedron of MESH must be a cell of it
+//            (checked: `cells_not_found`, ties broken otherwise; must be 0) and is put in the
+//            complex (subdomain 1); the facets between complex and other cells are the
+//            boundary (surface patch of the domain); their vertices get dimension 2, the others
+//            dimension 3 (CGAL's exuder pumps only those, sliverkit's X pumps both).
 //   SURFACE  a closed, 2-manifold, self-intersection-free triangle surface (OFF, PLY, STL,
 //            OBJ), e.g. build/datasets/*.off from experiments/datasets.sh.
 //   Criteria (Mesh_criteria_3, uniform size S): facet_angle 25 deg, facet_size S, facet_distance
@@ -135,6 +146,7 @@ struct Options {
   double ratio = 2, facet_angle = 25, time_limit = 0, sliver_bound = 0;
   bool perturb = false;
   int seed = 0;
+  std::string from_mesh;
 };
 
 Criteria criteria(const Options& o, double size) {
@@ -197,6 +209,82 @@ std::size_t vertices_in_complex(const C3t3& c3t3) {
   return vs.size();
 }
 
+/// MESH (Medit, as `sliverkit mesh` writes it) as a complex in CGAL's triangulation; returns
+/// the number of MESH's tetrahedra that are not cells of the triangulation.
+std::size_t complex_from_mesh(const std::string& file, const Domain& domain, C3t3& c3t3) {
+  std::ifstream in(file);
+  if (!in) throw InputError(file + ": cannot open the file");
+  std::vector<Tr::Vertex_handle> vh;
+  std::vector<std::array<std::size_t, 4>> tets;
+  Tr& tr = c3t3.triangulation();
+  std::string word;
+  const auto count = [&](const char* what) {
+    long n = -1;
+    if (!(in >> n) || n < 0) throw InputError(file + ": bad count after " + what);
+    return std::size_t(n);
+  };
+  while (in >> word) {
+    if (word == "Vertices") {
+      const std::size_t n = count("Vertices");
+      vh.reserve(n);
+      Tr::Vertex_handle hint;
+      for (std::size_t i = 0; i < n; ++i) {
+        double x, y, z;
+        long ref;
+        if (!(in >> x >> y >> z >> ref)) throw InputError(file + ": bad vertex " + std::to_string(i));
+        const Tr::Weighted_point p(Tr::Bare_point(x, y, z), 0);
+        hint = hint == Tr::Vertex_handle() ? tr.insert(p) : tr.insert(p, hint->cell());
+        vh.push_back(hint);
+      }
+    } else if (word == "Tetrahedra") {
+      const std::size_t n = count("Tetrahedra");
+      tets.resize(n);
+      for (auto& t : tets) {
+        long ref;
+        for (auto& v : t) {
+          if (!(in >> v) || v < 1 || v > vh.size()) throw InputError(file + ": bad tetrahedron");
+          --v;
+        }
+        in >> ref;
+      }
+    } else if (word == "End") {
+      break;
+    }
+  }
+  if (vh.empty() || tets.empty()) throw InputError(file + ": no Vertices or no Tetrahedra");
+  std::set<Tr::Vertex_handle> distinct(vh.begin(), vh.end());
+  if (distinct.size() != vh.size()) throw InputError(file + ": coincident vertices");
+  const auto sub = domain.index_from_subdomain_index(1);
+  std::size_t missing = 0;
+  for (const auto& t : tets) {
+    Tr::Cell_handle c;
+    int i, j, k, l;
+    if (!tr.tds().is_cell(vh[t[0]], vh[t[1]], vh[t[2]], vh[t[3]], c, i, j, k, l)) {
+      ++missing;
+      continue;
+    }
+    c3t3.add_to_complex(c, 1);
+  }
+  for (auto v : tr.finite_vertex_handles()) {
+    c3t3.set_dimension(v, 3);
+    c3t3.set_index(v, sub);
+  }
+  const Domain::Surface_patch_index patch(0, 1);
+  for (auto c : tr.all_cell_handles()) {
+    if (!c3t3.is_in_complex(c)) continue;
+    for (int i = 0; i < 4; ++i) {
+      if (c3t3.is_in_complex(c->neighbor(i))) continue;
+      c3t3.add_to_complex(c, i, patch);
+      for (int j = 1; j < 4; ++j) {
+        const auto v = c->vertex((i + j) & 3);
+        c3t3.set_dimension(v, 2);
+        c3t3.set_index(v, domain.index_from_surface_patch_index(patch));
+      }
+    }
+  }
+  return missing;
+}
+
 const char* to_string(CGAL::Mesh_optimization_return_code r) {
   switch (r) {
     case CGAL::BOUND_REACHED: return "BOUND_REACHED";
@@ -241,12 +329,15 @@ Options parse(int argc, char** argv) {
     else if (a == "--sliver-bound") o.sliver_bound = parse_double(a, value());
     else if (a == "--seed") o.seed = int(parse_double(a, value()));
     else if (a == "--perturb") o.perturb = true;
+    else if (a == "--from-mesh") o.from_mesh = value();
     else if (!a.empty() && a[0] == '-') throw InputError("unknown option " + a);
     else if (o.surface.empty()) o.surface = a;
     else throw InputError("more than one SURFACE given");
   }
   if (o.surface.empty()) throw InputError("usage: bench_cgal_mesh SURFACE [--target-vertices N | --size S] ...");
   if (o.size && o.target_vertices) throw InputError("--size and --target-vertices exclude each other");
+  if (!o.from_mesh.empty() && (o.size || o.target_vertices || o.perturb))
+    throw InputError("--from-mesh excludes --size, --target-vertices and --perturb");
   if (o.size && !(*o.size > 0)) throw InputError("--size must be positive");
   if (!(o.ratio > 0)) throw InputError("--ratio must be positive");
   return o;
@@ -267,6 +358,33 @@ int main(int argc, char** argv) {
 
     CGAL::Random rng(o.seed);
     Domain domain(surface, &rng);
+
+    if (!o.from_mesh.empty()) {
+      C3t3 c3t3;
+      const std::size_t missing = complex_from_mesh(o.from_mesh, domain, c3t3);
+      const json before = quality(c3t3);
+      const auto t1 = Clock::now();
+      const double c1 = cpu_seconds();
+      const auto rc = CGAL::exude_mesh_3(c3t3, params::time_limit = o.time_limit,
+                                         params::sliver_bound = o.sliver_bound);
+      const double secs_exude = seconds_since(t1), cpu_exude = cpu_seconds() - c1;
+      json out = {
+          {"tool", "CGAL " CGAL_VERSION_STR " exude_mesh_3 on a given mesh"},
+          {"surface", o.surface},
+          {"from_mesh", o.from_mesh},
+          {"cells_not_found", missing},
+          {"exude", {{"time_limit", o.time_limit}, {"sliver_bound", o.sliver_bound}, {"return_code", to_string(rc)}}},
+          {"vertices", c3t3.triangulation().number_of_vertices()},
+          {"cells", c3t3.number_of_cells_in_complex()},
+          {"seconds_exude", secs_exude},
+          {"seconds_cpu_exude", cpu_exude},
+          {"seconds_total", seconds_since(t_all)},
+          {"before", before},
+          {"after", quality(c3t3)},
+      };
+      std::cout << out.dump(2) << std::endl;
+      return 0;
+    }
 
     json runs = json::array();
     double size = mean_edge;
