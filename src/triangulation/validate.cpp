@@ -96,17 +96,28 @@ int power_sign_exact(const IntegerMesh& im, const std::array<std::pair<int, Offs
   return sgn(d.d4) * sgn(d.m123);
 }
 
-V3<Interval> ipoint(const PeriodicMesh& m, int v, const Offset& o) {
+/// The filter's intervals: CGAL::Interval_nt<false>, which needs the rounding mode upward,
+/// set once for the whole facet loop (CGAL::Protect_FPU_rounding in validate) instead of at
+/// every operation; the same outward-rounded bounds as Interval_nt<true>.
+using FilterInterval = CGAL::Interval_nt<false>;
+
+template <class I = Interval>
+V3<I> ipoint(const PeriodicMesh& m, int v, const Offset& o) {
   const auto& p = m.points[v];
-  return {Interval(p.x) + o[0], Interval(p.y) + o[1], Interval(p.z) + o[2]};
+  return {I(p.x) + o[0], I(p.y) + o[1], I(p.z) + o[2]};
 }
 
-/// The same power test in interval arithmetic: a sign, or 2 (= uncertain).
+/// The same power test in interval arithmetic: a sign, or 2 (= uncertain).  The rounding mode
+/// must be upward (CGAL::Protect_FPU_rounding<true>).
 int power_sign_filtered(const PeriodicMesh& m, const std::array<std::pair<int, Offset>, 5>& pts) {
   const auto weight = [&](int i) { return m.weights.empty() ? 0.0 : m.weights[pts[i].first]; };
-  const auto d = power_determinants<Interval>([&](int i) { return ipoint(m, pts[i].first, pts[i].second); },
-                                              [&](int i) { return Interval(weight(i)) - Interval(weight(0)); });
-  const Sign s1 = sign_of(d.d4), s2 = sign_of(d.m123);
+  const auto d = power_determinants<FilterInterval>(
+      [&](int i) { return ipoint<FilterInterval>(m, pts[i].first, pts[i].second); },
+      [&](int i) { return FilterInterval(weight(i)) - FilterInterval(weight(0)); });
+  const auto sign = [](const FilterInterval& x) {
+    return x.inf() > 0 ? Sign::positive : x.sup() < 0 ? Sign::negative : x.inf() == 0 && x.sup() == 0 ? Sign::zero : Sign::uncertain;
+  };
+  const Sign s1 = sign(d.d4), s2 = sign(d.m123);
   if (s1 == Sign::uncertain || s2 == Sign::uncertain) return 2;
   return geometry::to_int(s1) * geometry::to_int(s2);
 }
@@ -215,9 +226,13 @@ ValidationReport validate(const PeriodicMesh& mesh, const std::vector<std::array
                : "the cells' volumes do not sum to the volume of the period");
   for (char v : is_vertex) r.missing_vertices += v ? 0 : 1;
 
-  // Adjacency by facet matching, then the local regularity of each shared facet.
+  // Adjacency by facet matching, then the local regularity of each shared facet (the filter's
+  // rounding mode upward for the whole loop; restored at the end of the block).
   std::vector<std::pair<int, int>> open_facets;
-  const size_t unmatched = pair_facets(mesh, [&](int ci, int i, int cj, int j, const Offset& opp) {
+  size_t unmatched = 0;
+  {
+  CGAL::Protect_FPU_rounding<true> upward;
+  unmatched = pair_facets(mesh, [&](int ci, int i, int cj, int j, const Offset& opp) {
     const auto& c = mesh.cells[ci];
     const auto& d = mesh.cells[cj];
     // Agreement with the snapshot's (CGAL's) adjacency.
@@ -243,6 +258,7 @@ ValidationReport validate(const PeriodicMesh& mesh, const std::vector<std::array
       ++r.cospherical_facets;
     }
   }, walls ? &open_facets : nullptr);
+  }
   if (walls) {
     // Every unmatched facet must be a wall, stored as such, and every wall used exactly once.
     std::map<std::array<int, 3>, int> uses;
