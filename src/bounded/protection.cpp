@@ -22,6 +22,35 @@ using geometry::sign_of;
 
 Vec3<Exact> exact(const Vec3<double>& p) { return {Exact(p.x), Exact(p.y), Exact(p.z)}; }
 
+/// The filters' arithmetic: CGAL::Interval_nt<false> with the rounding mode set upward once per
+/// test (CGAL::Protect_FPU_rounding) rather than at every operation as Interval_nt<true> does;
+/// the same outward-rounded bounds.  Only interval arithmetic runs under the guard.
+using FastInterval = CGAL::Interval_nt<false>;
+FastInterval fast(const Interval& x) { return FastInterval(x.inf(), x.sup()); }
+
+/// Enclosure of |x - c|^2 - r2 - w (c, r2 as intervals).
+Interval power_enclosure(const Interval& cx, const Interval& cy, const Interval& cz, const Interval& r2,
+                         const Vec3<double>& x, double w = 0) {
+  CGAL::Protect_FPU_rounding<true> upward;
+  const FastInterval dx = FastInterval(x.x) - fast(cx), dy = FastInterval(x.y) - fast(cy), dz = FastInterval(x.z) - fast(cz);
+  const FastInterval p = dx * dx + dy * dy + dz * dz - fast(r2) - FastInterval(w);
+  return Interval(p.inf(), p.sup());
+}
+
+/// The orthocircle of three weighted points in interval arithmetic (nothing if the interval
+/// normal may vanish), as Interval_nt<true> values.
+std::optional<Sphere<Interval>> interval_orthocircle(const std::array<Vec3<double>, 3>& p, const std::array<double, 3>& w) {
+  CGAL::Protect_FPU_rounding<true> upward;
+  const auto wp = [&](int i) {
+    return geometry::WeightedPoint<FastInterval>{{FastInterval(p[i].x), FastInterval(p[i].y), FastInterval(p[i].z)},
+                                                 FastInterval(w[i])};
+  };
+  const auto s = geometry::orthocircle(wp(0), wp(1), wp(2));
+  if (!s) return std::nullopt;
+  const auto iv = [](const FastInterval& x) { return Interval(x.inf(), x.sup()); };
+  return Sphere<Interval>{{iv(s->point.x), iv(s->point.y), iv(s->point.z)}, iv(s->weight)};
+}
+
 Interval to_iv(const Exact& q) {
   const auto [lo, hi] = CGAL::to_interval(q);
   return Interval(lo, hi);
@@ -70,11 +99,7 @@ FilteredSphere filtered(const Sphere<Exact>& s) {
 /// (outward rounding: it contains the exact value); the exact sphere only when a test needs it.
 /// A nearly collinear triangle, whose interval normal may vanish, gets its exact sphere at once.
 FilteredSphere filtered_equator(const std::vector<Vec3<double>>& points, const Triangle& t) {
-  const auto iv = [&](int v) {
-    const auto& p = points[v];
-    return Vec3<Interval>{Interval(p.x), Interval(p.y), Interval(p.z)};
-  };
-  const auto s = geometry::circumcircle(iv(t[0]), iv(t[1]), iv(t[2]));
+  const auto s = interval_orthocircle({points[t[0]], points[t[1]], points[t[2]]}, {0, 0, 0});
   if (!s) return filtered(equator_sphere(points, t));
   FilteredSphere f;
   f.cx = s->point.x, f.cy = s->point.y, f.cz = s->point.z, f.r2 = s->weight;
@@ -85,9 +110,7 @@ FilteredSphere filtered_equator(const std::vector<Vec3<double>>& points, const T
 
 /// Sign of |x - c|^2 - R^2 (weight w of x subtracted too), exactly, interval filter first.
 Sign power_sign(const FilteredSphere& s, const Vec3<double>& x, double w = 0) {
-  const Interval dx = Interval(x.x) - s.cx, dy = Interval(x.y) - s.cy, dz = Interval(x.z) - s.cz;
-  const Interval p = dx * dx + dy * dy + dz * dz - s.r2 - Interval(w);
-  const Sign fs = sign_of(p);
+  const Sign fs = sign_of(power_enclosure(s.cx, s.cy, s.cz, s.r2, x, w));
   if (fs != Sign::uncertain) return fs;
   const Sphere<Exact>& e = s.exact();
   const Vec3<Exact> d = exact(x) - e.point;
@@ -204,9 +227,7 @@ Exact EquatorSpheres::min_power(const Vec3<double>& x, int self, const Exact& bo
   grid_->query(around(x, reach), [&](int t) {
     if (self >= 0 && incident(triangles_[t], self)) return;
     const FilteredSphere& f = spheres_[t];
-    const Interval dx = Interval(x.x) - f.cx, dy = Interval(x.y) - f.cy, dz = Interval(x.z) - f.cz;
-    const Interval p = dx * dx + dy * dy + dz * dz - f.r2;
-    if (p.inf() >= best_sup) return;
+    if (power_enclosure(f.cx, f.cy, f.cz, f.r2, x).inf() >= best_sup) return;
     const Sphere<Exact>& e = f.exact();
     const Exact power = Exact(squared_norm(exact(x) - e.point) - e.weight);
     if (power < best) {
@@ -387,15 +408,12 @@ ConformityReport certify_conformity(const std::vector<Vec3<double>>& points, con
   for (double w : weights) wmax = std::max(wmax, w);
   const BoxGrid grid = point_grid(points);
   const auto wp = [&](int v) { return geometry::WeightedPoint<Exact>{exact(points[v]), Exact(weights[v])}; };
-  const auto iwp = [&](int v) {
-    const auto& p = points[v];
-    return geometry::WeightedPoint<Interval>{{Interval(p.x), Interval(p.y), Interval(p.z)}, Interval(weights[v])};
-  };
   for (size_t ti = 0; ti < triangles.size(); ++ti) {
     const auto& t = triangles[ti];
     // Filter: the weighted equator sphere (s = 0) by interval arithmetic on the inputs, with
     // every other vertex certainly outside it: certified, at the equator, strictly.
-    if (const auto ioc = geometry::orthocircle(iwp(t[0]), iwp(t[1]), iwp(t[2]))) {
+    if (const auto ioc = interval_orthocircle({points[t[0]], points[t[1]], points[t[2]]},
+                                              {weights[t[0]], weights[t[1]], weights[t[2]]})) {
       const auto& c = ioc->point;
       const double rho = std::sqrt(std::max(0.0, ioc->weight.sup()));
       const double slack = std::max({c.x.sup() - c.x.inf(), c.y.sup() - c.y.inf(), c.z.sup() - c.z.inf()});
@@ -404,8 +422,7 @@ ConformityReport certify_conformity(const std::vector<Vec3<double>>& points, con
       bool certain = true;
       grid.query(around(cd, reach), [&](int q) {
         if (!certain || incident(t, q)) return;
-        const Interval dx = Interval(points[q].x) - c.x, dy = Interval(points[q].y) - c.y, dz = Interval(points[q].z) - c.z;
-        if (!((dx * dx + dy * dy + dz * dz - ioc->weight - Interval(weights[q])).inf() > 0)) certain = false;
+        if (!(power_enclosure(c.x, c.y, c.z, ioc->weight, points[q], weights[q]).inf() > 0)) certain = false;
       });
       if (certain) {
         ++r.certified;
@@ -431,9 +448,7 @@ ConformityReport certify_conformity(const std::vector<Vec3<double>>& points, con
       bool equator_certain = true;
       grid.query(around(cd, reach), [&](int q) {
         if (equator_certain && !incident(t, q)) {
-          const Interval dx = Interval(points[q].x) - f.cx, dy = Interval(points[q].y) - f.cy,
-                         dz = Interval(points[q].z) - f.cz;
-          if (!((dx * dx + dy * dy + dz * dz - f.r2 - Interval(weights[q])).inf() > 0)) equator_certain = false;
+          if (!(power_enclosure(f.cx, f.cy, f.cz, f.r2, points[q], weights[q]).inf() > 0)) equator_certain = false;
         }
       });
       if (equator_certain) {

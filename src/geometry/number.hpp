@@ -26,7 +26,10 @@ inline Sign sign_of(const Exact& x) {
   const int s = sgn(x);
   return s > 0 ? Sign::positive : (s < 0 ? Sign::negative : Sign::zero);
 }
-inline Sign sign_of(const Interval& x) {
+/// Either kind of CGAL interval: Interval (rounding set by every operation) or
+/// Interval_nt<false> (rounding set upward by the caller, CGAL::Protect_FPU_rounding).
+template <bool Protected>
+Sign sign_of(const CGAL::Interval_nt<Protected>& x) {
   if (x.inf() > 0) return Sign::positive;
   if (x.sup() < 0) return Sign::negative;
   if (x.inf() == 0 && x.sup() == 0) return Sign::zero;

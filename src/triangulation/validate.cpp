@@ -114,10 +114,7 @@ int power_sign_filtered(const PeriodicMesh& m, const std::array<std::pair<int, O
   const auto d = power_determinants<FilterInterval>(
       [&](int i) { return ipoint<FilterInterval>(m, pts[i].first, pts[i].second); },
       [&](int i) { return FilterInterval(weight(i)) - FilterInterval(weight(0)); });
-  const auto sign = [](const FilterInterval& x) {
-    return x.inf() > 0 ? Sign::positive : x.sup() < 0 ? Sign::negative : x.inf() == 0 && x.sup() == 0 ? Sign::zero : Sign::uncertain;
-  };
-  const Sign s1 = sign(d.d4), s2 = sign(d.m123);
+  const Sign s1 = sign_of(d.d4), s2 = sign_of(d.m123);
   if (s1 == Sign::uncertain || s2 == Sign::uncertain) return 2;
   return geometry::to_int(s1) * geometry::to_int(s2);
 }
