@@ -59,6 +59,7 @@
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Polyhedral_mesh_domain_3.h>
+#include <CGAL/Polyhedral_mesh_domain_with_features_3.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/exude_mesh_3.h>
@@ -90,11 +91,18 @@ using Surface = CGAL::Surface_mesh<Point>;
 using Domain = CGAL::Polyhedral_mesh_domain_3<Surface, K>;
 using Tr = CGAL::Mesh_triangulation_3<Domain, CGAL::Default, CGAL::Sequential_tag>::type;
 using C3t3 = CGAL::Mesh_complex_3_in_triangulation_3<Tr>;
-using Criteria = CGAL::Mesh_criteria_3<Tr>;
+/// --features ANGLE: Mesh_3's sharp-feature protection (edges whose dihedral angle deviates
+/// from flat by more than ANGLE, detected by detect_features, meshed first as polylines with
+/// protecting balls; criteria edge_size = the size).
+using FeatureDomain = CGAL::Polyhedral_mesh_domain_with_features_3<K, Surface>;
+using FeatureTr = CGAL::Mesh_triangulation_3<FeatureDomain, CGAL::Default, CGAL::Sequential_tag>::type;
+using FeatureC3t3 =
+    CGAL::Mesh_complex_3_in_triangulation_3<FeatureTr, FeatureDomain::Corner_index, FeatureDomain::Curve_index>;
 using sliverkit::geometry::DihedralConvention;
 using json = nlohmann::ordered_json;  // keys in the order written
 
-static_assert(std::is_same<Tr::Concurrency_tag, CGAL::Sequential_tag>::value,
+static_assert(std::is_same<Tr::Concurrency_tag, CGAL::Sequential_tag>::value &&
+                  std::is_same<FeatureTr::Concurrency_tag, CGAL::Sequential_tag>::value,
               "the Mesh_3 triangulation must be sequential (single-threaded)");
 
 struct InputError : std::runtime_error {
@@ -147,9 +155,20 @@ struct Options {
   bool perturb = false;
   int seed = 0;
   std::string from_mesh;
+  std::optional<double> features;  ///< --features ANGLE
 };
 
-Criteria criteria(const Options& o, double size) {
+template <class C>
+CGAL::Mesh_criteria_3<typename C::Triangulation> criteria(const Options& o, double size) {
+  using Criteria = CGAL::Mesh_criteria_3<typename C::Triangulation>;
+  if (o.features) {
+    if (o.facet_distance)
+      return Criteria(params::edge_size = size, params::facet_angle = o.facet_angle, params::facet_size = size,
+                      params::facet_distance = *o.facet_distance, params::cell_radius_edge_ratio = o.ratio,
+                      params::cell_size = size);
+    return Criteria(params::edge_size = size, params::facet_angle = o.facet_angle, params::facet_size = size,
+                    params::cell_radius_edge_ratio = o.ratio, params::cell_size = size);
+  }
   if (o.facet_distance)
     return Criteria(params::facet_angle = o.facet_angle, params::facet_size = size,
                     params::facet_distance = *o.facet_distance,
@@ -158,13 +177,15 @@ Criteria criteria(const Options& o, double size) {
                   params::cell_radius_edge_ratio = o.ratio, params::cell_size = size);
 }
 
-C3t3 make_mesh(const Domain& domain, const Options& o, double size) {
-  if (o.perturb) return CGAL::make_mesh_3<C3t3>(domain, criteria(o, size), params::no_exude());
-  return CGAL::make_mesh_3<C3t3>(domain, criteria(o, size), params::no_perturb(), params::no_exude());
+template <class C, class D>
+C make_mesh(const D& domain, const Options& o, double size) {
+  if (o.perturb) return CGAL::make_mesh_3<C>(domain, criteria<C>(o, size), params::no_exude());
+  return CGAL::make_mesh_3<C>(domain, criteria<C>(o, size), params::no_perturb(), params::no_exude());
 }
 
 /// Minimum dihedral angles of the cells in the complex, all / next to the boundary / interior.
-json quality(const C3t3& c3t3) {
+template <class C>
+json quality(const C& c3t3) {
   struct Part {
     std::size_t cells = 0, below5 = 0;
     double min_true = 180, min_folded = 90;
@@ -202,8 +223,9 @@ json quality(const C3t3& c3t3) {
   return j;
 }
 
-std::size_t vertices_in_complex(const C3t3& c3t3) {
-  std::set<Tr::Vertex_handle> vs;
+template <class C>
+std::size_t vertices_in_complex(const C& c3t3) {
+  std::set<typename C::Triangulation::Vertex_handle> vs;
   for (auto c = c3t3.cells_in_complex_begin(); c != c3t3.cells_in_complex_end(); ++c)
     for (int i = 0; i < 4; ++i) vs.insert(c->vertex(i));
   return vs.size();
@@ -330,17 +352,91 @@ Options parse(int argc, char** argv) {
     else if (a == "--seed") o.seed = int(parse_double(a, value()));
     else if (a == "--perturb") o.perturb = true;
     else if (a == "--from-mesh") o.from_mesh = value();
+    else if (a == "--features") {
+      o.features = parse_double(a, value());
+      if (!(*o.features > 0 && *o.features < 180)) throw InputError("--features: an angle in (0, 180) degrees");
+    }
     else if (!a.empty() && a[0] == '-') throw InputError("unknown option " + a);
     else if (o.surface.empty()) o.surface = a;
     else throw InputError("more than one SURFACE given");
   }
   if (o.surface.empty()) throw InputError("usage: bench_cgal_mesh SURFACE [--target-vertices N | --size S] ...");
   if (o.size && o.target_vertices) throw InputError("--size and --target-vertices exclude each other");
-  if (!o.from_mesh.empty() && (o.size || o.target_vertices || o.perturb))
-    throw InputError("--from-mesh excludes --size, --target-vertices and --perturb");
+  if (!o.from_mesh.empty() && (o.size || o.target_vertices || o.perturb || o.features))
+    throw InputError("--from-mesh excludes --size, --target-vertices, --perturb and --features");
   if (o.size && !(*o.size > 0)) throw InputError("--size must be positive");
   if (!(o.ratio > 0)) throw InputError("--ratio must be positive");
   return o;
+}
+
+/// make_mesh_3 (sized as Options say) then exude_mesh_3 on `domain`, timed apart.
+template <class C, class D>
+json mesh_and_exude(const D& domain, CGAL::Random& rng, const Options& o, const Surface& surface, double volume,
+                    double mean_edge, Clock::time_point t_all) {
+  json runs = json::array();
+  double size = mean_edge;
+  std::string how = "mean surface edge length";
+  if (o.size) {
+    size = *o.size;
+    how = "--size";
+  } else if (o.target_vertices) {
+    const double N = double(*o.target_vertices);
+    const double s0 = std::cbrt(0.38 * 8 * volume / N), s1 = 1.3 * s0;
+    rng = CGAL::Random(o.seed);
+    const double n0 = double(make_mesh<C>(domain, o, s0).triangulation().number_of_vertices());
+    rng = CGAL::Random(o.seed);
+    const double n1 = double(make_mesh<C>(domain, o, s1).triangulation().number_of_vertices());
+    const double a = std::log(n0 / n1) / std::log(1.3);
+    size = a > 0.5 ? s0 * std::pow(n0 / N, 1 / a) : s0 * std::cbrt(n0 / N);
+    runs.push_back({{"size", s0}, {"vertices", n0}});
+    runs.push_back({{"size", s1}, {"vertices", n1}});
+    how = "--target-vertices " + std::to_string(*o.target_vertices) + " (exponent " + std::to_string(a) + ")";
+  }
+
+  rng = CGAL::Random(o.seed);
+  const auto t0 = Clock::now();
+  const double c0 = cpu_seconds();
+  C c3t3 = make_mesh<C>(domain, o, size);
+  const double secs_mesh = seconds_since(t0), cpu_mesh = cpu_seconds() - c0;
+  const json before = quality(c3t3);
+  const std::size_t vertices_before = c3t3.triangulation().number_of_vertices();
+
+  const auto t1 = Clock::now();
+  const double c1 = cpu_seconds();
+  const auto rc = CGAL::exude_mesh_3(c3t3, params::time_limit = o.time_limit,
+                                     params::sliver_bound = o.sliver_bound);
+  const double secs_exude = seconds_since(t1), cpu_exude = cpu_seconds() - c1;
+  const json after = quality(c3t3);
+
+  json crit = {{"edge_size", o.features ? json(size) : json(nullptr)}, {"facet_angle", o.facet_angle}, {"facet_size", size},
+               {"facet_distance", o.facet_distance ? json(*o.facet_distance) : json(nullptr)},
+               {"cell_radius_edge_ratio", o.ratio}, {"cell_size", size}};
+  return json{
+      {"tool", "CGAL " CGAL_VERSION_STR " Mesh_3 make_mesh_3 + exude_mesh_3"},
+      {"surface", o.surface},
+      {"surface_vertices", surface.number_of_vertices()},
+      {"surface_triangles", surface.number_of_faces()},
+      {"surface_volume", volume},
+      {"criteria", crit},
+      {"size_from", how},
+      {"calibration_runs", runs},
+      {"perturb", o.perturb},
+      {"features", o.features ? json(*o.features) : json(nullptr)},
+      {"seed", o.seed},
+      {"exude", {{"time_limit", o.time_limit}, {"sliver_bound", o.sliver_bound}, {"return_code", to_string(rc)}}},
+      {"vertices", c3t3.triangulation().number_of_vertices()},
+      {"vertices_before_exude", vertices_before},
+      {"vertices_in_complex", vertices_in_complex(c3t3)},
+      {"cells", c3t3.number_of_cells_in_complex()},
+      {"cells_before_exude", before["cells"]},
+      {"seconds_make_mesh_3", secs_mesh},
+      {"seconds_exude", secs_exude},
+      {"seconds_cpu_make_mesh_3", cpu_mesh},
+      {"seconds_cpu_exude", cpu_exude},
+      {"seconds_total", seconds_since(t_all)},
+      {"before", before},
+      {"after", after},
+  };
 }
 
 }  // namespace
@@ -386,69 +482,12 @@ int main(int argc, char** argv) {
       return 0;
     }
 
-    json runs = json::array();
-    double size = mean_edge;
-    std::string how = "mean surface edge length";
-    if (o.size) {
-      size = *o.size;
-      how = "--size";
-    } else if (o.target_vertices) {
-      const double N = double(*o.target_vertices);
-      const double s0 = std::cbrt(0.38 * 8 * volume / N), s1 = 1.3 * s0;
-      rng = CGAL::Random(o.seed);
-      const double n0 = double(make_mesh(domain, o, s0).triangulation().number_of_vertices());
-      rng = CGAL::Random(o.seed);
-      const double n1 = double(make_mesh(domain, o, s1).triangulation().number_of_vertices());
-      const double a = std::log(n0 / n1) / std::log(1.3);
-      size = a > 0.5 ? s0 * std::pow(n0 / N, 1 / a) : s0 * std::cbrt(n0 / N);
-      runs.push_back({{"size", s0}, {"vertices", n0}});
-      runs.push_back({{"size", s1}, {"vertices", n1}});
-      how = "--target-vertices " + std::to_string(*o.target_vertices) + " (exponent " + std::to_string(a) + ")";
-    }
-
-    rng = CGAL::Random(o.seed);
-    const auto t0 = Clock::now();
-    const double c0 = cpu_seconds();
-    C3t3 c3t3 = make_mesh(domain, o, size);
-    const double secs_mesh = seconds_since(t0), cpu_mesh = cpu_seconds() - c0;
-    const json before = quality(c3t3);
-    const std::size_t vertices_before = c3t3.triangulation().number_of_vertices();
-
-    const auto t1 = Clock::now();
-    const double c1 = cpu_seconds();
-    const auto rc = CGAL::exude_mesh_3(c3t3, params::time_limit = o.time_limit,
-                                       params::sliver_bound = o.sliver_bound);
-    const double secs_exude = seconds_since(t1), cpu_exude = cpu_seconds() - c1;
-    const json after = quality(c3t3);
-
-    json crit = {{"facet_angle", o.facet_angle}, {"facet_size", size},
-                 {"facet_distance", o.facet_distance ? json(*o.facet_distance) : json(nullptr)},
-                 {"cell_radius_edge_ratio", o.ratio}, {"cell_size", size}};
-    json out = {
-        {"tool", "CGAL " CGAL_VERSION_STR " Mesh_3 make_mesh_3 + exude_mesh_3"},
-        {"surface", o.surface},
-        {"surface_vertices", surface.number_of_vertices()},
-        {"surface_triangles", surface.number_of_faces()},
-        {"surface_volume", volume},
-        {"criteria", crit},
-        {"size_from", how},
-        {"calibration_runs", runs},
-        {"perturb", o.perturb},
-        {"seed", o.seed},
-        {"exude", {{"time_limit", o.time_limit}, {"sliver_bound", o.sliver_bound}, {"return_code", to_string(rc)}}},
-        {"vertices", c3t3.triangulation().number_of_vertices()},
-        {"vertices_before_exude", vertices_before},
-        {"vertices_in_complex", vertices_in_complex(c3t3)},
-        {"cells", c3t3.number_of_cells_in_complex()},
-        {"cells_before_exude", before["cells"]},
-        {"seconds_make_mesh_3", secs_mesh},
-        {"seconds_exude", secs_exude},
-        {"seconds_cpu_make_mesh_3", cpu_mesh},
-        {"seconds_cpu_exude", cpu_exude},
-        {"seconds_total", seconds_since(t_all)},
-        {"before", before},
-        {"after", after},
-    };
+    json out = o.features ? [&] {
+      FeatureDomain fdomain(surface, &rng);
+      fdomain.detect_features(*o.features);
+      return mesh_and_exude<FeatureC3t3>(fdomain, rng, o, surface, volume, mean_edge, t_all);
+    }()
+                          : mesh_and_exude<C3t3>(domain, rng, o, surface, volume, mean_edge, t_all);
     std::cout << out.dump(2) << std::endl;
     return 0;
   } catch (const InputError& e) {

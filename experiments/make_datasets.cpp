@@ -26,7 +26,9 @@
 // Report line (one per surface, key=value, stdout):
 //   file=... vertices=V triangles=T components=1 genus=g volume=... area=...
 //   rl_min=... rl_avg=... rl_max=... (triangle circumradius / shortest edge, the paper's B row)
-//   min_angle=... (smallest triangle angle, degrees) cospherical=k (pairs of adjacent cells of
+//   min_angle=... (smallest triangle angle, degrees) min_dihedral=... max_dihedral=... (interior
+//   dihedral angles at the edges, degrees: < 180 convex, > 180 reflex) sharp_edges=n (edges
+//   with an interior dihedral angle below 5 degrees) cospherical=k (pairs of adjacent cells of
 //   the surface vertices' Delaunay triangulation whose five vertices are cospherical, or four
 //   on a hull facet cocircular: 0 means the Delaunay triangulation is unique) [seconds=...]
 // A surface that is not a closed, outward oriented, 2-manifold, self-intersection-free triangle
@@ -154,6 +156,8 @@ struct Report {
   long genus = 0;
   double volume = 0, area = 0;
   double rl_min = 0, rl_avg = 0, rl_max = 0, min_angle = 0;
+  double min_dihedral = 0, max_dihedral = 0;  ///< interior dihedral angles at the edges, degrees
+  std::size_t sharp_edges = 0;                ///< edges with an interior dihedral angle below 5 degrees
   std::size_t cospherical = 0;
   std::string line(const std::string& file) const {
     std::ostringstream o;
@@ -161,7 +165,8 @@ struct Report {
       << " components=" << components << " genus=" << genus << " volume=" << fmt(volume)
       << " area=" << fmt(area) << " rl_min=" << fmt(rl_min, 4) << " rl_avg=" << fmt(rl_avg, 4)
       << " rl_max=" << fmt(rl_max, 4) << " min_angle=" << fmt(min_angle, 4)
-      << " cospherical=" << cospherical;
+      << " min_dihedral=" << fmt(min_dihedral, 4) << " max_dihedral=" << fmt(max_dihedral, 4)
+      << " sharp_edges=" << sharp_edges << " cospherical=" << cospherical;
     return o.str();
   }
 };
@@ -260,6 +265,26 @@ Report verify(Mesh& m, const std::string& name) {  // non-const: a temporary pro
     sum += rl;
   }
   r.rl_avg = sum / double(r.triangles);
+  // Interior dihedral angle at each edge (issue 16: the crease exception): the angle between
+  // the two triangles measured inside the domain; below 180 at a convex edge, above at a
+  // reflex one.  phi = the angle between the outward normals; theta = 180 - phi where the far
+  // vertex of the second triangle is on the inner side of the first, else 180 + phi.
+  r.min_dihedral = 360;
+  r.max_dihedral = 0;
+  for (auto e : edges(m)) {
+    const halfedge_descriptor h = halfedge(e, m), o = opposite(h, m);
+    const Point &a = m.point(source(h, m)), &b = m.point(target(h, m));
+    const Point &c = m.point(target(next(h, m), m)), &d = m.point(target(next(o, m), m));
+    const Vector n1 = CGAL::cross_product(b - a, c - a), n2 = CGAL::cross_product(a - b, d - b);
+    const double cr = std::sqrt(CGAL::to_double(CGAL::cross_product(n1, n2).squared_length()));
+    const double phi = std::atan2(cr, CGAL::to_double(n1 * n2)) * 180 / M_PI;
+    // abc is outward: d on the inner side of its plane iff abcd is negatively oriented
+    const bool convex = CGAL::orientation(a, b, c, d) != CGAL::POSITIVE;
+    const double theta = convex ? 180 - phi : 180 + phi;
+    r.min_dihedral = std::min(r.min_dihedral, theta);
+    r.max_dihedral = std::max(r.max_dihedral, theta);
+    if (theta < 5) ++r.sharp_edges;
+  }
   r.cospherical = cospherical_pairs(m);
   return r;
 }
