@@ -70,6 +70,10 @@ for row in rows:
         B.append(f"| {name} | {status} |")
         continue
     n = load(f"{out}/{name}.none.json"); c = load(f"{out}/{name}.cross.json")
+    if not (n.get("ok") and c.get("ok")):
+        A.append(f"| {name} | **the exact validation failed** |")
+        B.append(f"| {name} | **the exact validation failed** |")
+        continue
     cx = load(f"{out}/{name}.cgal_x.json"); cg = load(f"{out}/{name}.cgal.json")
     sl = lambda o, st: o[st]["all"]["slivers"]["dihedral_below_5_deg_true"]
     zmin = lambda o, st: o[st]["all"]["min_dihedral_deg"]
