@@ -90,14 +90,16 @@ for row in rows:
              f"{s(c['R']['seconds'])} | {s(c['X']['seconds'])} | {s(ours)} | {cg.get('vertices', '?')} | "
              f"{s(theirs[0])} | {s(theirs[1])} | {s(total)} | **{r(total, ours)}** | {f(zmin(c, 'X'))} | {sl(c, 'X')} | "
              f"{f(cg.get('after', {}).get('min_dihedral'))} | {cg.get('after', {}).get('cells_below_5', '?')} |")
-print("**(A) X against CGAL's `exude_mesh_3` on identical input** (our R; CGAL pumps interior vertices only, X pumps "
-      "boundary vertices too, under the protecting spheres' caps; X's time includes the caps):\n")
+print("## (A) X against CGAL's exude_mesh_3 on identical input\n")
+print("Our R; CGAL pumps interior vertices only, X pumps boundary vertices too, under the protecting spheres' caps; "
+      "X's time includes the caps.\n")
 print("| data set | #vert R | #tet R | R cells CGAL lacks | our X `--check none` | our X `--check cross` | CGAL exude_mesh_3 | "
       "speed-up none | speed-up cross | our min ζ R → X none / cross | CGAL min ζ R → after | our slivers X none / cross | CGAL slivers after |")
 print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---|---|---|---:|")
 print("\n".join(A))
-print("\n**(B) the whole pipeline against `make_mesh_3` + `exude_mesh_3`** (ours: B → I → R → X with `--check cross` and the "
-      "exact validation of I, R and X; CGAL's mesh sized to our vertex count):\n")
+print("\n## (B) The whole pipeline against make_mesh_3 + exude_mesh_3\n")
+print("Ours: B → I → R → X with `--check cross` and the exact validation of I, R and X; CGAL's mesh sized to our "
+      "vertex count (it resamples the boundary: the same domain, not the same mesh).\n")
 print("| data set | #vert B | #vert X | our B | our I | our R | our X | our total | CGAL #vert | CGAL make_mesh_3 | CGAL exude | "
       "CGAL total | CGAL total / ours | our min ζ X | our slivers X | CGAL min ζ after | CGAL slivers after |")
 print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
