@@ -6,6 +6,8 @@
 # pass `make_datasets check` with the same report, a second build gives the same bytes; bad
 # surfaces are rejected (one line naming the defect, exit 2); bench_cgal_mesh (CGAL Mesh_3
 # peer) runs on the sphere and prints JSON with positive minimum dihedral angles.
+# Also: the interior dihedral angles of `check` (a cube, a 2-degree wedge); bench_cgal_mesh
+# --from-mesh on sliverkit's R (the identical input of issue 16's comparison) and --features.
 # Usage: test_datasets.sh /path/to/sliverkit  (make_datasets, bench_cgal_mesh beside it)
 source "$(dirname "$0")/../support/cli_lib.sh" "$1"
 bin=$(dirname "$sk")
@@ -157,4 +159,60 @@ need("CGAL defaults for the exuder (time limit 0, sliver bound 0)",
      j["exude"]["time_limit"] == 0 and j["exude"]["sliver_bound"] == 0)
 sys.exit(0 if ok else 1)
 EOF
+
+# the interior dihedral angles at the edges (issue 16's crease exception): 90 at a cube's
+# edges, 180 at its face diagonals; a 2-degree wedge (a thin triangular prism) has 2 at its tip
+check "cube: min dihedral 90, max 180, no sharp edge" \
+  grep -q 'min_dihedral=90 max_dihedral=180 sharp_edges=0 ' <("$md" check "$tmp/cube12.off")
+python3 - >"$tmp/wedge.off" <<'PY'
+import math
+a = math.radians(2); L = 1.0
+pts = [(0, 0, 0), (L, 0, 0), (L * math.cos(a), L * math.sin(a), 0)]
+pts += [(x, y, 1) for (x, y, _) in pts]
+# prism over the triangle 0 1 2 (counter-clockwise seen from +z), outward faces
+tris = [(0, 2, 1), (3, 4, 5), (0, 1, 4), (0, 4, 3), (1, 2, 5), (1, 5, 4), (2, 0, 3), (2, 3, 5)]
+print("OFF"); print(len(pts), len(tris), 0)
+for p in pts: print("%.17g %.17g %.17g" % p)
+for t in tris: print(3, *t)
+PY
+wl=$("$md" check "$tmp/wedge.off")
+check "2-degree wedge: min dihedral 2 ($wl)" awk -v l="$wl" 'BEGIN { match(l, /min_dihedral=[0-9.]+/); v = substr(l, RSTART + 13, RLENGTH - 13); exit !(v > 1.999 && v < 2.001) }'
+check "2-degree wedge: one sharp edge" grep -q 'sharp_edges=1 ' <<<"$wl"
+
+# --from-mesh: CGAL's exude_mesh_3 on the very mesh sliverkit's X starts from.  The R mesh of
+# `sliverkit mesh` must be CGAL's own triangulation of R's points restricted to the domain
+# (every tetrahedron found as a cell), with the same number of cells and the same minimum
+# dihedral angle as sliverkit reports for R: the comparison is on identical input.
+"$sk" mesh "$tmp/a/sphere.off" --out "$tmp/sk" --quiet --no-figure --json >"$tmp/sk.json" 2>"$tmp/sk.err"
+check "sliverkit mesh on sphere.off exits 0" test $? -eq 0
+"$bench" "$tmp/sk/boundary.off" --from-mesh "$tmp/sk/R.mesh" >"$tmp/fm.json" 2>"$tmp/fm.err"
+check "bench_cgal_mesh --from-mesh exits 0" test $? -eq 0
+python3 - "$tmp/sk.json" "$tmp/fm.json" <<'EOF' || fail=1
+import json, sys
+o, c = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))
+ok = True
+def need(what, cond):
+    global ok
+    print(("ok   - " if cond else "FAIL - ") + "--from-mesh: " + what)
+    ok = ok and cond
+need("every tetrahedron of R is a cell of CGAL's triangulation", c["cells_not_found"] == 0)
+need("the complex has R's cells (%d = %d)" % (c["before"]["cells"], o["R"]["all"]["tetrahedra"]),
+     c["before"]["cells"] == o["R"]["all"]["tetrahedra"])
+need("the same vertices (%d = %d)" % (c["vertices"], o["R"]["vertices"]), c["vertices"] == o["R"]["vertices"])
+need("the same min dihedral before (%.12g = %.12g)" % (c["before"]["min_dihedral"], o["R"]["all"]["min_dihedral_deg"]),
+     abs(c["before"]["min_dihedral"] - o["R"]["all"]["min_dihedral_deg"]) < 1e-9)
+need("the same next-to-boundary split (%d = %d)" % (c["before"]["next_to_boundary"]["cells"], o["R"]["next_to_boundary"]["tetrahedra"]),
+     c["before"]["next_to_boundary"]["cells"] == o["R"]["next_to_boundary"]["tetrahedra"])
+need("exudation does not lower the min dihedral", c["after"]["min_dihedral"] >= c["before"]["min_dihedral"])
+sys.exit(0 if ok else 1)
+EOF
+expect_error_of "$bench" "bench_cgal_mesh: --from-mesh with --size" 'excludes' "$tmp/a/sphere.off" --from-mesh "$tmp/sk/R.mesh" --size 1
+printf 'MeshVersionFormatted 2\nDimension 3\nVertices\n1\n0 0 0 1\nTetrahedra\n1\n1 1 1 5 0\nEnd\n' >"$tmp/bad.mesh"
+expect_error_of "$bench" "bench_cgal_mesh: --from-mesh with a bad tetrahedron" 'bad tetrahedron' "$tmp/a/sphere.off" --from-mesh "$tmp/bad.mesh"
+
+# --features: Mesh_3 with sharp-feature protection on the cube (edges at 90 degrees)
+"$bench" "$tmp/cube12.off" --features 60 >"$tmp/feat.json" 2>"$tmp/feat.err"
+check "bench_cgal_mesh --features 60 on the cube exits 0" test $? -eq 0
+check "--features recorded with edge_size" python3 -c "
+import json, sys; j = json.load(open(sys.argv[1])); sys.exit(not (j['features'] == 60 and j['criteria']['edge_size'] > 0 and j['cells'] > 0))" "$tmp/feat.json"
 exit $fail
