@@ -172,7 +172,7 @@ std::vector<int> delaunay_missing_faces(const Surface& boundary) {
   return missing;
 }
 
-DomainDelaunay::DomainDelaunay(const Surface& boundary) : impl_(std::make_unique<Impl>()) {
+DomainDelaunay::DomainDelaunay(const Surface& boundary, ProtectingSphere kind) : impl_(std::make_unique<Impl>()) {
   const auto t0 = std::chrono::steady_clock::now();
   Impl& m = *impl_;
   m.points = boundary.points;
@@ -243,7 +243,7 @@ DomainDelaunay::DomainDelaunay(const Surface& boundary) : impl_(std::make_unique
       for (int b = a + 1; b < 4; ++b) l2 = std::max(l2, squared_norm(v[a] - v[b]));
     if (std::abs(orient(v[0], v[1], v[2], v[3])) > 1e-9 * l2 * std::sqrt(l2)) ++m.initial.label_disagreements;
   }
-  m.spheres = std::make_unique<EquatorSpheres>(m.points, m.boundary);
+  m.spheres = std::make_unique<EquatorSpheres>(m.points, m.boundary, kind);
   m.initial.seconds = seconds_since(t0);
 }
 

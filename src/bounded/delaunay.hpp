@@ -6,6 +6,7 @@
 // BoundedMesh: the cells inside the domain, in the pumping engine's snapshot format
 // (PeriodicMesh with all offsets 0) where a boundary triangle is a wall (kWall).
 #pragma once
+#include "bounded/protection.hpp"
 #include "bounded/surface.hpp"
 #include "triangulation/periodic_mesh.hpp"
 
@@ -76,7 +77,8 @@ class DomainDelaunay {
  public:
   /// I: the Delaunay triangulation of the (protected) boundary's vertices.  Throws
   /// SurfaceError if a boundary triangle is not a face of it (protection incomplete).
-  explicit DomainDelaunay(const Surface& boundary);
+  /// `kind`: the protecting spheres that refinement must keep empty (protection.hpp).
+  explicit DomainDelaunay(const Surface& boundary, ProtectingSphere kind = ProtectingSphere::equator);
   ~DomainDelaunay();
   DomainDelaunay(const DomainDelaunay&) = delete;
   DomainDelaunay& operator=(const DomainDelaunay&) = delete;

@@ -151,14 +151,14 @@ PipelineResult run_pipeline(const Surface& input, const PipelineOptions& o) {
   auto t0 = std::chrono::steady_clock::now();
   r.boundary = input;
   const size_t cap = o.max_splits > 0 ? o.max_splits : 10 * input.triangles.size() + 1000;
-  r.protection = protect(r.boundary, cap, delaunay_missing_faces, o.progress);
+  r.protection = protect(r.boundary, cap, delaunay_missing_faces, o.progress, o.protecting);
   say(r.protection.summary());
   if (r.protection.unprotected > 0) throw SurfaceError(r.protection.summary());
   r.B = surface_row(r.boundary);
   r.seconds_B = since(t0);
   // I: conforming Delaunay triangulation, outside removed.
   t0 = std::chrono::steady_clock::now();
-  DomainDelaunay dd(r.boundary);
+  DomainDelaunay dd(r.boundary, o.protecting);
   r.initial = dd.initial_report();
   r.I = dd.mesh();
   r.seconds_I = since(t0);
@@ -180,7 +180,7 @@ PipelineResult run_pipeline(const Surface& input, const PipelineOptions& o) {
   r.stats_R = stage_statistics(r.R, o.keep_cells);
   // X: sliver exudation with the boundary limits (X keeps R's points and boundary).
   const std::vector<Exact> nn2 = dd.nearest_neighbour_distance2();
-  ExudationStage X = exudation_stage(r.R, EquatorSpheres(r.R.mesh.points, r.R.boundary), nn2, o);
+  ExudationStage X = exudation_stage(r.R, EquatorSpheres(r.R.mesh.points, r.R.boundary, o.protecting), nn2, o);
   r.X = std::move(X.mesh);
   r.exude = std::move(X.exude);
   r.stats_X = std::move(X.stats);
@@ -189,7 +189,7 @@ PipelineResult run_pipeline(const Surface& input, const PipelineOptions& o) {
   r.seconds_X = X.seconds;
   if (o.boundary_aware) {
     // X+ (beyond the paper): the same R, shifted protecting spheres.
-    EquatorSpheres shifted(r.R.mesh.points, r.R.boundary);
+    EquatorSpheres shifted(r.R.mesh.points, r.R.boundary, o.protecting);
     const SphereShiftReport shift = shifted.shift_outward();
     say("X+: " + std::to_string(shift.shifted) + " of " + std::to_string(shift.triangles) +
         " protecting spheres shifted outward");

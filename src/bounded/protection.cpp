@@ -139,16 +139,156 @@ BoxGrid point_grid(const std::vector<Vec3<double>>& pts) {
 
 Box around(const Vec3<double>& c, double r) { return {{c.x - r, c.y - r, c.z - r}, {c.x + r, c.y + r, c.z + r}}; }
 
+/// The pencil LP in interval arithmetic: an admissible s as a double (every candidate's
+/// constraint certainly holds: s strictly inside each root's enclosure), or nothing when some
+/// sign is uncertain or the enclosures leave no room (then the exact LP decides).
+std::optional<double> pencil_s_filtered(const std::vector<Vec3<double>>& points, const BoxGrid& grid, const Triangle& t,
+                                        bool* infeasible) {
+  *infeasible = false;
+  const auto oc = interval_orthocircle({points[t[0]], points[t[1]], points[t[2]]}, {0, 0, 0});
+  if (!oc) return std::nullopt;
+  constexpr double k = kPencilReach;
+  double lo = 0, hi = 0, reach = 0;
+  double lo_in = 0, hi_in = 0;  // lower bound of the true lo, upper bound of the true hi
+  bool uncertain = false;
+  std::array<double, 3> cmid{};
+  {
+    CGAL::Protect_FPU_rounding<true> upward;
+    const auto iv = [&](int v) {
+      const auto& p = points[t[v]];
+      return Vec3<FastInterval>{FastInterval(p.x), FastInterval(p.y), FastInterval(p.z)};
+    };
+    const Vec3<FastInterval> a = iv(0), n = cross(iv(1) - a, iv(2) - a);
+    const FastInterval n2 = squared_norm(n), r02 = fast(oc->weight);
+    if (!(n2.inf() > 0)) return std::nullopt;
+    // a lower bound of s_max = k R0 / |n| and an upper bound of the reach R0 (k + sqrt(1 + k^2))
+    const FastInterval q = r02 / n2;
+    hi = -(-k * CGAL::sqrt(FastInterval(std::max(0.0, q.inf())))).sup();
+    lo = -hi;
+    hi_in = (k * CGAL::sqrt(FastInterval(std::max(0.0, q.sup())))).sup();
+    lo_in = -hi_in;
+    reach = (CGAL::sqrt(FastInterval(std::max(0.0, r02.sup()))) * (k + std::sqrt(1 + k * k) * (1 + 1e-15))).sup();
+    cmid = {oc->point.x.sup() - oc->point.x.inf(), oc->point.y.sup() - oc->point.y.inf(), oc->point.z.sup() - oc->point.z.inf()};
+    reach += std::max({cmid[0], cmid[1], cmid[2]});
+  }
+  const Vec3<double> cd{CGAL::to_double(oc->point.x), CGAL::to_double(oc->point.y), CGAL::to_double(oc->point.z)};
+  grid.query(around(cd, reach * (1 + 1e-9) + 1e-300), [&](int qv) {
+    if (uncertain || *infeasible || incident(t, qv)) return;
+    CGAL::Protect_FPU_rounding<true> upward;
+    const auto& p = points[t[0]];
+    const Vec3<FastInterval> a{FastInterval(p.x), FastInterval(p.y), FastInterval(p.z)};
+    const auto corner = [&](int v) {
+      const auto& r = points[t[v]];
+      return Vec3<FastInterval>{FastInterval(r.x), FastInterval(r.y), FastInterval(r.z)};
+    };
+    const Vec3<FastInterval> n = cross(corner(1) - a, corner(2) - a);
+    const Vec3<FastInterval> d{FastInterval(points[qv].x) - fast(oc->point.x), FastInterval(points[qv].y) - fast(oc->point.y),
+                               FastInterval(points[qv].z) - fast(oc->point.z)};
+    const FastInterval p0 = squared_norm(d) - fast(oc->weight);
+    const FastInterval slope = 2 * dot(n, d);  // pi(q, s) = p0 - s slope > 0
+    if (slope.inf() > 0) {
+      const FastInterval root = p0 / slope;
+      hi = std::min(hi, root.inf());
+      hi_in = std::min(hi_in, root.sup());
+    } else if (slope.sup() < 0) {
+      const FastInterval root = p0 / slope;
+      lo = std::max(lo, root.sup());
+      lo_in = std::max(lo_in, root.inf());
+    } else if (slope.inf() == 0 && slope.sup() == 0) {
+      if (p0.sup() <= 0) *infeasible = true;
+      else if (!(p0.inf() > 0)) uncertain = true;
+    } else {
+      uncertain = true;
+    }
+    if (lo_in >= hi_in) *infeasible = true;  // certainly no admissible s
+  });
+  if (uncertain || *infeasible || !(lo < hi)) return std::nullopt;
+  if (lo < 0 && 0 < hi) return 0.0;
+  const double s = lo / 2 + hi / 2;
+  if (!(lo < s && s < hi)) return std::nullopt;
+  return s;
+}
+
+/// The pencil LP (see ProtectingSphere::pencil) on the candidates the grid proposes: the
+/// interval filter first (pencil_s_filtered), exact rationals when it cannot decide.
+std::optional<Sphere<Exact>> pencil_sphere_in(const std::vector<Vec3<double>>& points, const BoxGrid& grid,
+                                              const Triangle& t) {
+  bool infeasible = false;
+  const auto sf = pencil_s_filtered(points, grid, t, &infeasible);
+  if (infeasible) return std::nullopt;
+  if (sf) {
+    const Vec3<Exact> a = exact(points[t[0]]), b = exact(points[t[1]]), c = exact(points[t[2]]);
+    const auto oc = geometry::circumcircle(a, b, c);
+    const Vec3<Exact> n = cross(b - a, c - a);
+    const Exact s(*sf);
+    return Sphere<Exact>{oc->point + s * n, Exact(oc->weight + s * s * squared_norm(n))};
+  }
+  const Vec3<Exact> a = exact(points[t[0]]), b = exact(points[t[1]]), c = exact(points[t[2]]);
+  const auto oc = geometry::circumcircle(a, b, c);
+  if (!oc) return std::nullopt;
+  const Vec3<Exact> c0 = oc->point;
+  const Exact& r02 = oc->weight;
+  const Vec3<Exact> n = cross(b - a, c - a);
+  const Exact n2 = squared_norm(n);
+  constexpr double k = kPencilReach;
+  // s_max: a double just below k sqrt(R0^2 / |n|^2), made exact; s_max^2 |n|^2 <= k^2 R0^2.
+  Exact s_max(k * std::sqrt(std::max(0.0, to_iv(Exact(r02 / n2)).inf())) * (1 - 1e-9));
+  if (s_max * s_max * n2 > Exact(k * k) * r02) s_max = 0;
+  const double r0 = std::sqrt(std::max(0.0, to_iv(r02).sup()));
+  const double reach = r0 * (k + std::sqrt(1 + k * k)) * (1 + 1e-9) + 1e-300;
+  const Vec3<double> cd{c0.x.get_d(), c0.y.get_d(), c0.z.get_d()};
+  Exact lo = -s_max, hi = s_max;  // open interval of admissible s
+  grid.query(around(cd, reach), [&](int q) {
+    if (infeasible || incident(t, q)) return;
+    const Vec3<Exact> d = exact(points[q]) - c0;
+    const Exact p0 = Exact(squared_norm(d) - r02);
+    const Exact slope = Exact(2 * dot(n, d));  // pi(q, s) = p0 - s slope > 0
+    if (sgn(slope) == 0) {
+      if (sgn(p0) <= 0) infeasible = true;
+      return;
+    }
+    const Exact root = Exact(p0 / slope);
+    if (sgn(slope) > 0) {
+      if (root < hi) hi = root;  // s < root
+    } else if (root > lo) {
+      lo = root;  // s > root
+    }
+  });
+  if (infeasible || !(lo < hi)) return std::nullopt;
+  const Exact s = sgn(lo) < 0 && sgn(hi) > 0 ? Exact(0) : Exact((lo + hi) / 2);
+  return Sphere<Exact>{c0 + s * n, Exact(r02 + s * s * n2)};
+}
+
 }  // namespace
+
+ProtectingSphere parse_protecting_sphere(const std::string& s) {
+  if (s == "equator") return ProtectingSphere::equator;
+  if (s == "pencil") return ProtectingSphere::pencil;
+  throw std::invalid_argument("protecting sphere must be equator or pencil, not '" + s + "'");
+}
+const char* to_string(ProtectingSphere p) { return p == ProtectingSphere::pencil ? "pencil" : "equator"; }
+
+std::optional<Sphere<Exact>> pencil_sphere(const std::vector<Vec3<double>>& points, const Triangle& t) {
+  return pencil_sphere_in(points, point_grid(points), t);
+}
 
 Sphere<Exact> equator_sphere(const std::vector<Vec3<double>>& points, const Triangle& t) {
   return geometry::circumcircle(exact(points[t[0]]), exact(points[t[1]]), exact(points[t[2]])).value();
 }
 
-EquatorSpheres::EquatorSpheres(const std::vector<Vec3<double>>& points, const std::vector<Triangle>& triangles)
+EquatorSpheres::EquatorSpheres(const std::vector<Vec3<double>>& points, const std::vector<Triangle>& triangles,
+                               ProtectingSphere kind)
     : points_(points), triangles_(triangles) {
   spheres_.reserve(triangles.size());
   for (const auto& t : triangles) spheres_.push_back(filtered_equator(points, t));
+  if (kind == ProtectingSphere::pencil) {
+    const BoxGrid pg = point_grid(points);
+    for (const auto& [t, q] : unprotected_triangles(points, triangles))
+      if (const auto ps = pencil_sphere_in(points, pg, triangles[t])) {
+        spheres_[t] = filtered(*ps);
+        ++pencil_;
+      }
+  }
   build_grid();
 }
 
@@ -260,8 +400,11 @@ std::string ProtectionReport::summary() const {
   os << "protection: " << initial_unprotected << " of " << initial_triangles
      << " boundary triangles had a vertex in their equator sphere; " << splits << " edge splits in " << rounds
      << " rounds";
+  if (kind == ProtectingSphere::pencil && pencil_protected > 0)
+    os << "; " << pencil_protected << " triangles protected by a pencil sphere (their equator sphere holds a vertex)";
   if (unprotected == 0) {
-    os << "; no equator sphere has a vertex inside, every boundary triangle is a Delaunay face";
+    os << (kind == ProtectingSphere::pencil ? "; every protecting sphere is empty, every boundary triangle is a Delaunay face"
+                                            : "; no equator sphere has a vertex inside, every boundary triangle is a Delaunay face");
   } else if (example_vertex < 0) {
     os << "; " << unprotected << " triangles are not Delaunay faces (ties on their equator spheres, e.g. triangle "
        << example_triangle << ")" << (capped ? ", split cap reached" : "");
@@ -273,8 +416,9 @@ std::string ProtectionReport::summary() const {
 }
 
 ProtectionReport protect(Surface& s, size_t max_splits, const MissingFaces& missing_faces,
-                         const std::function<void(const std::string&)>& progress) {
+                         const std::function<void(const std::string&)>& progress, ProtectingSphere kind) {
   ProtectionReport r;
+  r.kind = kind;
   r.initial_vertices = s.points.size();
   r.initial_triangles = s.triangles.size();
   const auto len2 = [&](int a, int b) {
@@ -283,6 +427,17 @@ ProtectionReport protect(Surface& s, size_t max_splits, const MissingFaces& miss
   };
   for (;;) {
     auto bad = unprotected_triangles(s.points, s.triangles);
+    r.pencil_protected = 0;
+    if (kind == ProtectingSphere::pencil && !bad.empty()) {
+      // A triangle with a vertex in its equator sphere is protected by a pencil sphere if it has one.
+      const BoxGrid pg = point_grid(s.points);
+      std::vector<std::pair<int, int>> still;
+      for (const auto& tq : bad) {
+        if (pencil_sphere_in(s.points, pg, s.triangles[tq.first])) ++r.pencil_protected;
+        else still.push_back(tq);
+      }
+      bad = std::move(still);
+    }
     if (r.rounds == 0) r.initial_unprotected = bad.size();
     r.unprotected = bad.size();
     if (bad.empty() && missing_faces) {
@@ -439,7 +594,8 @@ ConformityReport certify_conformity(const std::vector<Vec3<double>>& points, con
       const Exact n2 = squared_norm(n);
       const Exact rho2 = r02 > 0 ? r02 : Exact(0);
       const double rho = std::sqrt(to_iv(rho2).sup());
-      const double reach = (rho * (1 + std::sqrt(2.0)) + std::sqrt(wmax)) * (1 + 1e-9) + 1e-300;
+      const double reach =
+          (rho * (kPencilReach + std::sqrt(1 + kPencilReach * kPencilReach)) + std::sqrt(wmax)) * (1 + 1e-9) + 1e-300;
       std::optional<Exact> lo, hi;  // closed bounds on s: pi(q, s) >= 0 for every q
       bool infeasible = false, tie = false;
       const Vec3<double> cd{c0.x.get_d(), c0.y.get_d(), c0.z.get_d()};
@@ -474,8 +630,8 @@ ConformityReport certify_conformity(const std::vector<Vec3<double>>& points, con
         }
       });
       if (!infeasible && (!lo || !hi || *lo <= *hi)) {
-        // the admissible s closest to 0, within s^2 |n|^2 <= R0^2
-        const Exact s2max = Exact(rho2 / n2);
+        // the admissible s closest to 0, within s^2 |n|^2 <= k^2 R0^2 (k = kPencilReach)
+        const Exact s2max = Exact(Exact(kPencilReach * kPencilReach) * rho2 / n2);
         Exact s0 = 0;
         if (lo && sgn(*lo) > 0) s0 = *lo;
         if (hi && sgn(*hi) < 0) s0 = *hi;

@@ -18,6 +18,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,26 @@ struct SphereShiftReport {
   double mean_shift = 0;              ///< mean of s |n| / R over the triangles
 };
 
+/// Which sphere protects a boundary triangle (issue 16).
+///  - equator: its equator sphere, the smallest sphere through its three vertices (the
+///    experimental paper, Section 2): a triangle whose equator sphere has a vertex strictly
+///    inside is split.
+///  - pencil: the equator sphere where it is empty; else a sphere of the pencil through the
+///    triangle's circumcircle, centre c + s n (n the outward normal), |s| |n| <= 2 R (radius at
+///    most sqrt 5 R), with every other vertex strictly outside, found by the exact
+///    one-variable LP of certify_conformity (weights 0): the midpoint of the admissible open
+///    interval of s (s = 0 when 0 is admissible).  Such a sphere exists iff the triangle has an
+///    empty circumsphere of that size (a Delaunay face): the equator condition is sufficient,
+///    not necessary.  Only triangles with no such sphere are split.  Not a termination
+///    guarantee: it protects some surfaces bisection alone does not (issue 16's note: the kit's
+///    hog_small, CGAL's cactus, blob-closed, fandisk-box), others still cascade (a thin torus
+///    tube, sharp creases).  Experimental: `sliverkit mesh --protecting-sphere pencil`.
+enum class ProtectingSphere { equator, pencil };
+/// The pencil spheres considered, by protection and by certify_conformity: |s| |n| <= k R.
+inline constexpr double kPencilReach = 2;
+ProtectingSphere parse_protecting_sphere(const std::string& s);
+const char* to_string(ProtectingSphere p);
+
 /// A protecting sphere with an interval enclosure of its centre and squared radius (for the
 /// filtered tests) and its exact value, constructed on first use (most tests are decided by the
 /// enclosure alone; constructing every exact equator sphere in rationals was a large part of X).
@@ -45,8 +66,13 @@ struct FilteredSphere;
 
 class EquatorSpheres {
  public:
-  EquatorSpheres(const std::vector<Vec3<double>>& points, const std::vector<Triangle>& triangles);
+  /// With ProtectingSphere::pencil, a triangle whose equator sphere has a vertex strictly inside
+  /// gets its pencil sphere instead (if there is none, it keeps the equator sphere: such a
+  /// triangle is unprotected, which protect() never leaves).
+  EquatorSpheres(const std::vector<Vec3<double>>& points, const std::vector<Triangle>& triangles,
+                 ProtectingSphere kind = ProtectingSphere::equator);
   ~EquatorSpheres();
+  size_t pencil_spheres() const { return pencil_; }  ///< triangles protected by a pencil sphere
   EquatorSpheres(EquatorSpheres&&) noexcept;
 
   /// A triangle whose equator sphere contains x (strictly inside or on it), or -1.  Triangles
@@ -78,6 +104,7 @@ class EquatorSpheres {
   const std::vector<Vec3<double>>& points_;
   const std::vector<Triangle>& triangles_;
   std::vector<FilteredSphere> spheres_;
+  size_t pencil_ = 0;
   double h_ = 1;
   std::unique_ptr<BoxGrid> grid_;
   void build_grid();
@@ -88,9 +115,15 @@ class EquatorSpheres {
 std::vector<std::pair<int, int>> unprotected_triangles(const std::vector<Vec3<double>>& points,
                                                        const std::vector<Triangle>& triangles);
 
+/// The pencil sphere of triangle t (ProtectingSphere::pencil): every vertex of `points` other
+/// than t's three strictly outside, or nothing.  Exact.
+std::optional<Sphere<Exact>> pencil_sphere(const std::vector<Vec3<double>>& points, const Triangle& t);
+
 struct ProtectionReport {
   size_t initial_vertices = 0, initial_triangles = 0;
   size_t initial_unprotected = 0;
+  ProtectingSphere kind = ProtectingSphere::equator;
+  size_t pencil_protected = 0;  ///< at the end: triangles protected by a pencil sphere (kind pencil)
   size_t splits = 0;       ///< edges split (each adds one vertex and two triangles)
   size_t rounds = 0;
   size_t unprotected = 0;  ///< offending (or missing) triangles left (0 = conforming)
@@ -113,7 +146,8 @@ struct ProtectionReport {
 /// vertices (bounded/delaunay.hpp, delaunay_missing_faces); empty function: not checked.
 using MissingFaces = std::function<std::vector<int>(const Surface&)>;
 ProtectionReport protect(Surface& s, size_t max_splits, const MissingFaces& missing_faces = {},
-                         const std::function<void(const std::string&)>& progress = {});
+                         const std::function<void(const std::string&)>& progress = {},
+                         ProtectingSphere kind = ProtectingSphere::equator);
 
 /// Certifies, exactly, that each boundary triangle is a face of the regular triangulation of
 /// the weighted vertices: a sphere orthogonal to its three weighted vertices with positive
@@ -122,8 +156,9 @@ ProtectionReport protect(Surface& s, size_t max_splits, const MissingFaces& miss
 /// breaking).  The spheres orthogonal to
 /// the three form a pencil, centres c0 + s n on the normal line through the orthocircle's
 /// centre c0, and pi(q, s) = pi(q, 0) - 2 s n . (q - c0) is affine in s: the admissible s
-/// form an open interval, intersected here with |s| |n| <= R0 (spheres at most sqrt(2) times
-/// the orthocircle), which bounds the vertices that need testing.  A triangle outside this
+/// form an open interval, intersected here with |s| |n| <= k R0 (k = kPencilReach = 2: spheres
+/// at most sqrt 5 times the orthocircle, the range protection's pencil spheres use), which
+/// bounds the vertices that need testing.  A triangle outside this
 /// certificate may still be a face (a larger sphere may work); it is reported, not hidden.
 struct ConformityReport {
   size_t triangles = 0, certified = 0;

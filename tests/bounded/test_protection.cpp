@@ -80,3 +80,53 @@ TEST_CASE("bounded: BoxGrid returns a superset, with boxes far larger than the g
     }
   }
 }
+
+TEST_CASE("bounded: pencil protection: fewer splits than equator spheres, every protecting sphere empty, valid",
+          "[bounded]") {
+  // Issue 16: a triangle whose equator sphere holds a vertex may have another empty sphere
+  // through it (centre moved along the normal); protection with pencil spheres splits only
+  // triangles with none.  Checked by brute force over every vertex, exactly.  (It is no cure
+  // for every thin part: a torus tube 0.08 thick under triangles three times longer still
+  // cascades with either kind of sphere.)
+  const auto seed = testing::test_seed("bounded pencil");
+  for (const Surface& input : {bounded::check_surface(testing::torus(40, 16, seed)),
+                               bounded::check_surface(testing::wedge(45))}) {
+    Surface eq = input, pe = input;
+    const auto re = bounded::protect(eq, 100000, bounded::delaunay_missing_faces);
+    const auto rp = bounded::protect(pe, 100000, bounded::delaunay_missing_faces, {},
+                                     bounded::ProtectingSphere::pencil);
+    INFO("seed " << seed << "\n" << re.summary() << "\n" << rp.summary());
+    REQUIRE(re.unprotected == 0);
+    REQUIRE(rp.unprotected == 0);
+    CHECK(rp.splits <= re.splits);
+    CHECK(bounded::delaunay_missing_faces(pe).empty());
+    // every protecting sphere passes through its triangle and has no vertex inside
+    const bounded::EquatorSpheres spheres(pe.points, pe.triangles, bounded::ProtectingSphere::pencil);
+    CHECK(spheres.pencil_spheres() == rp.pencil_protected);
+    for (size_t t = 0; t < pe.triangles.size(); ++t) {
+      const auto& s = spheres.sphere(static_cast<int>(t));
+      const auto& tr = pe.triangles[t];
+      for (size_t v = 0; v < pe.points.size(); ++v) {
+        const auto& p = pe.points[v];
+        const geometry::Exact dx = geometry::Exact(p.x) - s.point.x, dy = geometry::Exact(p.y) - s.point.y,
+                              dz = geometry::Exact(p.z) - s.point.z;
+        const geometry::Exact power = dx * dx + dy * dy + dz * dz - s.weight;
+        if (static_cast<int>(v) == tr[0] || static_cast<int>(v) == tr[1] || static_cast<int>(v) == tr[2])
+          CHECK(sgn(power) == 0);
+        else if (sgn(power) < 0)  // ties (a vertex on an equator sphere) are left to tie breaking
+          FAIL("triangle " << t << ": vertex " << v << " inside its protecting sphere");
+      }
+    }
+    // the whole pipeline validates exactly with them
+    bounded::PipelineOptions o;
+    o.protecting = bounded::ProtectingSphere::pencil;
+    const auto r = bounded::run_pipeline(input, o);
+    CHECK(r.ok());
+    CHECK(r.limits.violations == 0);
+  }
+  // the coarse torus: some equator spheres hold a vertex, and pencil spheres protect some of them
+  Surface torus = bounded::check_surface(testing::torus(40, 16, seed));
+  REQUIRE(!bounded::unprotected_triangles(torus.points, torus.triangles).empty());
+  const auto rp = bounded::protect(torus, 100000, bounded::delaunay_missing_faces, {}, bounded::ProtectingSphere::pencil);
+  CHECK(rp.pencil_protected > 0);
+}
