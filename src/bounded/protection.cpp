@@ -70,11 +70,10 @@ struct FilteredSphere {
   }
   void set_exact(const Sphere<Exact>& s) { exact_ = s; }
   void set_corners(const Vec3<double>& a, const Vec3<double>& b, const Vec3<double>& c) {
-    corners_ = {to_exact(a), to_exact(b), to_exact(c)};
+    corners_ = {bounded::exact(a), bounded::exact(b), bounded::exact(c)};
   }
 
  private:
-  static Vec3<Exact> to_exact(const Vec3<double>& p) { return {Exact(p.x), Exact(p.y), Exact(p.z)}; }
   mutable std::optional<Sphere<Exact>> exact_;
   std::array<Vec3<Exact>, 3> corners_;  ///< of the triangle whose equator sphere this is (if not set)
 };
@@ -139,6 +138,29 @@ BoxGrid point_grid(const std::vector<Vec3<double>>& pts) {
 
 Box around(const Vec3<double>& c, double r) { return {{c.x - r, c.y - r, c.z - r}, {c.x + r, c.y + r, c.z + r}}; }
 
+/// The vertex of smallest index strictly inside sphere f of triangle t (not one of t's own),
+/// or -1.  Exact.
+int smallest_vertex_inside(const std::vector<Vec3<double>>& points, const BoxGrid& grid, const Triangle& t,
+                           const FilteredSphere& f) {
+  int worst = -1;
+  grid.query(around(f.centre, f.radius), [&](int q) {
+    if (incident(t, q) || (worst >= 0 && q > worst)) return;
+    if (power_sign(f, points[q]) == Sign::negative) worst = q;
+  });
+  return worst;
+}
+
+/// unprotected_triangles on a point grid the caller already has.
+std::vector<std::pair<int, int>> unprotected_in(const std::vector<Vec3<double>>& points, const BoxGrid& grid,
+                                                const std::vector<Triangle>& triangles) {
+  std::vector<std::pair<int, int>> out;
+  for (size_t t = 0; t < triangles.size(); ++t) {
+    const int worst = smallest_vertex_inside(points, grid, triangles[t], filtered_equator(points, triangles[t]));
+    if (worst >= 0) out.push_back({static_cast<int>(t), worst});
+  }
+  return out;
+}
+
 /// The pencil LP in interval arithmetic: an admissible s as a double (every candidate's
 /// constraint certainly holds: s strictly inside each root's enclosure), or nothing when some
 /// sign is uncertain or the enclosures leave no room (then the exact LP decides).
@@ -151,14 +173,15 @@ std::optional<double> pencil_s_filtered(const std::vector<Vec3<double>>& points,
   double lo = 0, hi = 0, reach = 0;
   double lo_in = 0, hi_in = 0;  // lower bound of the true lo, upper bound of the true hi
   bool uncertain = false;
-  std::array<double, 3> cmid{};
+  Vec3<FastInterval> n;  // the normal (b - a) x (c - a), computed under the guard
   {
     CGAL::Protect_FPU_rounding<true> upward;
     const auto iv = [&](int v) {
       const auto& p = points[t[v]];
       return Vec3<FastInterval>{FastInterval(p.x), FastInterval(p.y), FastInterval(p.z)};
     };
-    const Vec3<FastInterval> a = iv(0), n = cross(iv(1) - a, iv(2) - a);
+    const Vec3<FastInterval> a = iv(0);
+    n = cross(iv(1) - a, iv(2) - a);
     const FastInterval n2 = squared_norm(n), r02 = fast(oc->weight);
     if (!(n2.inf() > 0)) return std::nullopt;
     // a lower bound of s_max = k R0 / |n| and an upper bound of the reach R0 (k + sqrt(1 + k^2))
@@ -168,20 +191,13 @@ std::optional<double> pencil_s_filtered(const std::vector<Vec3<double>>& points,
     hi_in = (k * CGAL::sqrt(FastInterval(std::max(0.0, q.sup())))).sup();
     lo_in = -hi_in;
     reach = (CGAL::sqrt(FastInterval(std::max(0.0, r02.sup()))) * (k + std::sqrt(1 + k * k) * (1 + 1e-15))).sup();
-    cmid = {oc->point.x.sup() - oc->point.x.inf(), oc->point.y.sup() - oc->point.y.inf(), oc->point.z.sup() - oc->point.z.inf()};
-    reach += std::max({cmid[0], cmid[1], cmid[2]});
+    reach += std::max({oc->point.x.sup() - oc->point.x.inf(), oc->point.y.sup() - oc->point.y.inf(),
+                       oc->point.z.sup() - oc->point.z.inf()});
   }
   const Vec3<double> cd{CGAL::to_double(oc->point.x), CGAL::to_double(oc->point.y), CGAL::to_double(oc->point.z)};
   grid.query(around(cd, reach * (1 + 1e-9) + 1e-300), [&](int qv) {
     if (uncertain || *infeasible || incident(t, qv)) return;
     CGAL::Protect_FPU_rounding<true> upward;
-    const auto& p = points[t[0]];
-    const Vec3<FastInterval> a{FastInterval(p.x), FastInterval(p.y), FastInterval(p.z)};
-    const auto corner = [&](int v) {
-      const auto& r = points[t[v]];
-      return Vec3<FastInterval>{FastInterval(r.x), FastInterval(r.y), FastInterval(r.z)};
-    };
-    const Vec3<FastInterval> n = cross(corner(1) - a, corner(2) - a);
     const Vec3<FastInterval> d{FastInterval(points[qv].x) - fast(oc->point.x), FastInterval(points[qv].y) - fast(oc->point.y),
                                FastInterval(points[qv].z) - fast(oc->point.z)};
     const FastInterval p0 = squared_norm(d) - fast(oc->weight);
@@ -268,10 +284,6 @@ ProtectingSphere parse_protecting_sphere(const std::string& s) {
 }
 const char* to_string(ProtectingSphere p) { return p == ProtectingSphere::pencil ? "pencil" : "equator"; }
 
-std::optional<Sphere<Exact>> pencil_sphere(const std::vector<Vec3<double>>& points, const Triangle& t) {
-  return pencil_sphere_in(points, point_grid(points), t);
-}
-
 Sphere<Exact> equator_sphere(const std::vector<Vec3<double>>& points, const Triangle& t) {
   return geometry::circumcircle(exact(points[t[0]]), exact(points[t[1]]), exact(points[t[2]])).value();
 }
@@ -283,11 +295,13 @@ EquatorSpheres::EquatorSpheres(const std::vector<Vec3<double>>& points, const st
   for (const auto& t : triangles) spheres_.push_back(filtered_equator(points, t));
   if (kind == ProtectingSphere::pencil) {
     const BoxGrid pg = point_grid(points);
-    for (const auto& [t, q] : unprotected_triangles(points, triangles))
+    for (size_t t = 0; t < triangles.size(); ++t) {
+      if (smallest_vertex_inside(points, pg, triangles[t], spheres_[t]) < 0) continue;
       if (const auto ps = pencil_sphere_in(points, pg, triangles[t])) {
         spheres_[t] = filtered(*ps);
         ++pencil_;
       }
+    }
   }
   build_grid();
 }
@@ -380,18 +394,7 @@ Exact EquatorSpheres::min_power(const Vec3<double>& x, int self, const Exact& bo
 
 std::vector<std::pair<int, int>> unprotected_triangles(const std::vector<Vec3<double>>& points,
                                                        const std::vector<Triangle>& triangles) {
-  const BoxGrid grid = point_grid(points);
-  std::vector<std::pair<int, int>> out;
-  for (size_t t = 0; t < triangles.size(); ++t) {
-    const FilteredSphere f = filtered_equator(points, triangles[t]);
-    int worst = -1;
-    grid.query(around(f.centre, f.radius), [&](int q) {
-      if (incident(triangles[t], q) || (worst >= 0 && q > worst)) return;
-      if (power_sign(f, points[q]) == Sign::negative) worst = q;
-    });
-    if (worst >= 0) out.push_back({static_cast<int>(t), worst});
-  }
-  return out;
+  return unprotected_in(points, point_grid(points), triangles);
 }
 
 
@@ -426,11 +429,11 @@ ProtectionReport protect(Surface& s, size_t max_splits, const MissingFaces& miss
     return squared_norm(d);
   };
   for (;;) {
-    auto bad = unprotected_triangles(s.points, s.triangles);
+    const BoxGrid pg = point_grid(s.points);
+    auto bad = unprotected_in(s.points, pg, s.triangles);
     r.pencil_protected = 0;
     if (kind == ProtectingSphere::pencil && !bad.empty()) {
       // A triangle with a vertex in its equator sphere is protected by a pencil sphere if it has one.
-      const BoxGrid pg = point_grid(s.points);
       std::vector<std::pair<int, int>> still;
       for (const auto& tq : bad) {
         if (pencil_sphere_in(s.points, pg, s.triangles[tq.first])) ++r.pencil_protected;
@@ -599,19 +602,8 @@ ConformityReport certify_conformity(const std::vector<Vec3<double>>& points, con
       std::optional<Exact> lo, hi;  // closed bounds on s: pi(q, s) >= 0 for every q
       bool infeasible = false, tie = false;
       const Vec3<double> cd{c0.x.get_d(), c0.y.get_d(), c0.z.get_d()};
-      // Filter: s = 0 (the weighted equator sphere) with every vertex certainly outside.
-      const FilteredSphere f = filtered(Sphere<Exact>{c0, r02});
-      bool equator_certain = true;
-      grid.query(around(cd, reach), [&](int q) {
-        if (equator_certain && !incident(t, q)) {
-          if (!(power_enclosure(f.cx, f.cy, f.cz, f.r2, points[q], weights[q]).inf() > 0)) equator_certain = false;
-        }
-      });
-      if (equator_certain) {
-        ++r.certified;
-        ++r.at_equator;
-        continue;
-      }
+      // (s = 0 with every vertex certainly outside was tried by the interval filter above; the
+      // LP below finds s0 = 0 for it too, counted the same way.)
       grid.query(around(cd, reach), [&](int q) {
         if (infeasible || incident(t, q)) return;
         const Vec3<Exact> d = exact(points[q]) - c0;

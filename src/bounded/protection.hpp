@@ -115,10 +115,6 @@ class EquatorSpheres {
 std::vector<std::pair<int, int>> unprotected_triangles(const std::vector<Vec3<double>>& points,
                                                        const std::vector<Triangle>& triangles);
 
-/// The pencil sphere of triangle t (ProtectingSphere::pencil): every vertex of `points` other
-/// than t's three strictly outside, or nothing.  Exact.
-std::optional<Sphere<Exact>> pencil_sphere(const std::vector<Vec3<double>>& points, const Triangle& t);
-
 struct ProtectionReport {
   size_t initial_vertices = 0, initial_triangles = 0;
   size_t initial_unprotected = 0;
