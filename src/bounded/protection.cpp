@@ -398,11 +398,85 @@ std::vector<std::pair<int, int>> unprotected_triangles(const std::vector<Vec3<do
 }
 
 
+namespace {
+
+/// Flips of protection's tie step, at most this many per triangle over a run (a guard: a flip
+/// is kept only if the Delaunay triangulation contains both new triangles, so cycles need the
+/// tie breaking to change back and forth as splits are added elsewhere).
+constexpr size_t kMaxTieFlipsPerTriangle = 4;
+
+/// Surface edge flips that match a tie the Delaunay triangulation broke the other way.  For a
+/// triangle t = (a, b, c) that is not a Delaunay face, and its neighbour t' = (b, a, d) across
+/// an edge ab: if a, b, c, d are coplanar and the quadrilateral acbd is strictly convex (c, d
+/// strictly on either side of line ab, a, b strictly on either side of line cd; all exact), t and
+/// t' are replaced by (c, a, d) and (d, b, c), which cover the same planar region with the same
+/// orientation: the surface's geometry is unchanged.  Every such flip (none creating an edge the
+/// surface has) whose two new triangles are Delaunay faces is a candidate; they are taken in
+/// order (missing triangles by index, their edges in order), each triangle in at most one flip.
+/// Returns the number of flips taken.
+size_t tie_flips(Surface& s, const std::vector<int>& missing, const MissingFaces& missing_faces) {
+  std::map<std::pair<int, int>, std::vector<int>> edge_faces;
+  for (size_t f = 0; f < s.triangles.size(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int a = s.triangles[f][k], b = s.triangles[f][(k + 1) % 3];
+      edge_faces[{std::min(a, b), std::max(a, b)}].push_back(static_cast<int>(f));
+    }
+  const auto side = [&](int p, int q, int x, const Vec3<Exact>& n) {  // x's side of line pq, in the plane of normal n
+    const Vec3<Exact> P = exact(s.points[p]);
+    return sign_of(Exact(dot(cross(exact(s.points[q]) - P, exact(s.points[x]) - P), n)));
+  };
+  struct Flip { int t, u; Triangle first, second; };
+  std::vector<Flip> candidates;
+  for (int t : missing) {
+    const Triangle tr = s.triangles[t];
+    for (int k = 0; k < 3; ++k) {
+      const int a = tr[k], b = tr[(k + 1) % 3], c = tr[(k + 2) % 3];
+      const auto& faces = edge_faces[{std::min(a, b), std::max(a, b)}];
+      if (faces.size() != 2) continue;
+      const int u = faces[0] == t ? faces[1] : faces[0];
+      int d = -1;
+      for (int v : s.triangles[u])
+        if (v != a && v != b) d = v;
+      if (d < 0 || edge_faces.count({std::min(c, d), std::max(c, d)}) > 0) continue;
+      const Vec3<Exact> A = exact(s.points[a]);
+      const Vec3<Exact> n = cross(exact(s.points[b]) - A, exact(s.points[c]) - A);
+      if (sign_of(Exact(dot(n, exact(s.points[d]) - A))) != Sign::zero) continue;  // not coplanar
+      if (side(a, b, c, n) != Sign::positive || side(a, b, d, n) != Sign::negative) continue;
+      const Sign sa = side(c, d, a, n), sb = side(c, d, b, n);
+      if (sa == Sign::zero || sb == Sign::zero || sa == sb) continue;  // not strictly convex
+      candidates.push_back({t, u, Triangle{c, a, d}, Triangle{d, b, c}});
+    }
+  }
+  if (candidates.empty()) return 0;
+  // One query of the Delaunay triangulation for every candidate's two new triangles.
+  Surface trial;
+  trial.points = s.points;
+  for (const auto& f : candidates) {
+    trial.triangles.push_back(f.first);
+    trial.triangles.push_back(f.second);
+  }
+  std::vector<char> absent(trial.triangles.size(), 0);
+  for (int t : missing_faces(trial)) absent[t] = 1;
+  std::vector<char> used(s.triangles.size(), 0);
+  size_t kept = 0;
+  for (size_t i = 0; i < candidates.size(); ++i) {
+    const Flip& f = candidates[i];
+    if (absent[2 * i] || absent[2 * i + 1] || used[f.t] || used[f.u]) continue;
+    used[f.t] = used[f.u] = 1;
+    s.triangles[f.t] = f.first, s.triangles[f.u] = f.second;
+    ++kept;
+  }
+  return kept;
+}
+
+}  // namespace
+
 std::string ProtectionReport::summary() const {
   std::ostringstream os;
   os << "protection: " << initial_unprotected << " of " << initial_triangles
      << " boundary triangles had a vertex in their equator sphere; " << splits << " edge splits in " << rounds
      << " rounds";
+  if (flips > 0) os << "; " << flips << " coplanar edges flipped to the Delaunay triangulation's tie breaking";
   if (kind == ProtectingSphere::pencil && pencil_protected > 0)
     os << "; " << pencil_protected << " triangles protected by a pencil sphere (their equator sphere holds a vertex)";
   if (unprotected == 0) {
@@ -445,8 +519,22 @@ ProtectionReport protect(Surface& s, size_t max_splits, const MissingFaces& miss
     r.unprotected = bad.size();
     if (bad.empty() && missing_faces) {
       // Ties (a vertex on an equator sphere) leave the face to the triangulation's tie
-      // breaking: the triangles it leaves out are split like offending ones.
-      for (int t : missing_faces(s)) bad.push_back({t, -1});
+      // breaking.  Where a left-out triangle and its neighbour are coplanar, the Delaunay
+      // triangulation may have chosen the other diagonal of their quadrilateral: that flip is
+      // taken (tie_flips); the triangles left out otherwise are split like offending ones.
+      const std::vector<int> missing = missing_faces(s);
+      if (!missing.empty() && r.flips < kMaxTieFlipsPerTriangle * s.triangles.size()) {
+        const size_t flipped = tie_flips(s, missing, missing_faces);
+        if (flipped > 0) {
+          r.flips += flipped;
+          if (progress)
+            progress("protection round " + std::to_string(r.rounds + 1) + ": " + std::to_string(flipped) +
+                     " coplanar edges flipped to the Delaunay triangulation's tie breaking");
+          ++r.rounds;
+          continue;
+        }
+      }
+      for (int t : missing) bad.push_back({t, -1});
       r.missing_faces = bad.size();
       r.unprotected = bad.size();
     }

@@ -121,6 +121,7 @@ struct ProtectionReport {
   ProtectingSphere kind = ProtectingSphere::equator;
   size_t pencil_protected = 0;  ///< at the end: triangles protected by a pencil sphere (kind pencil)
   size_t splits = 0;       ///< edges split (each adds one vertex and two triangles)
+  size_t flips = 0;        ///< coplanar surface edges flipped to the Delaunay triangulation's tie breaking
   size_t rounds = 0;
   size_t unprotected = 0;  ///< offending (or missing) triangles left (0 = conforming)
   size_t missing_faces = 0;  ///< at the last check: protected triangles the Delaunay triangulation left out (ties)
@@ -135,7 +136,12 @@ struct ProtectionReport {
 /// by decreasing length (ties by index) and mark each chosen edge for splitting unless a
 /// triangle on either side already has a marked edge; split every marked edge at its midpoint (the double nearest (a + b) / 2), each of its
 /// two triangles into two.  Rounds repeat until no triangle offends or `max_splits` is
-/// reached.  Sharp input angles (two sheets of the surface meeting at a small angle) can
+/// reached.  When no triangle offends but the Delaunay triangulation leaves some out (ties),
+/// a left-out triangle whose neighbour is coplanar with it, forming a strictly convex
+/// quadrilateral, has their shared edge flipped if the Delaunay triangulation holds the other
+/// diagonal's two triangles (exact; the surface's geometry is unchanged): a box's cocircular
+/// faces need no split.  Only the left-out triangles no flip mends are split.  Sharp input
+/// angles (two sheets of the surface meeting at a small angle) can
 /// defeat bisection: the cap stops it and the report says what is left.  The surface is
 /// re-checked (check_surface) after splitting.
 /// The boundary triangles that are not faces of the Delaunay triangulation of the surface's

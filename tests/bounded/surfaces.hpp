@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Test surfaces for the bounded pipeline, generated in memory: a unit cube (12 triangles, all
 // eight corners cospherical: ties everywhere), a thin slab (needs protection splits), a
-// jittered icosphere and a jittered torus (general position), a sharp wedge (defeats
-// bisection), and defective surfaces.
+// jittered icosphere and a jittered torus (general position), a sharp wedge (its ties
+// defeated bisection; coplanar flips mend them), and defective surfaces.
 #pragma once
 #include "bounded/surface.hpp"
 
@@ -61,7 +61,7 @@ inline Surface icosphere(int levels, std::uint64_t seed, double jitter = 0.02) {
 
 /// Torus (R, r) from an nu x nv grid, grid positions jittered by up to a tenth of a step in u
 /// and v and the tube radius by 0.2% (seeded).  (Jitter of a third of a step makes triangles
-/// so obtuse that edge bisection no longer converges: see the wedge test.)
+/// so obtuse that edge bisection no longer converges.)
 inline Surface torus(int nu, int nv, std::uint64_t seed, double R = 1.0, double r = 0.4) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(-0.1, 0.1);

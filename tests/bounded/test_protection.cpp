@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // bounded/protection: splits until every equator sphere is empty and every boundary triangle
-// is a face of the Delaunay triangulation (experimental paper, Section 2); the split cap on a
-// wedge that defeats bisection.
+// is a face of the Delaunay triangulation (experimental paper, Section 2); ties mended by
+// coplanar flips (boxes, sharp wedges); the split cap.
 #include "bounded/delaunay.hpp"
 #include "bounded/pipeline.hpp"
 #include "bounded/protection.hpp"
@@ -11,7 +11,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <array>
 #include <cmath>
+#include <map>
 #include <random>
 
 using namespace sliverkit;
@@ -36,16 +38,133 @@ TEST_CASE("bounded: protection splits until every equator sphere is empty and ev
   CHECK(bounded::protect(w, 1000, bounded::delaunay_missing_faces).unprotected == 0);
 }
 
-TEST_CASE("bounded: a sharp wedge defeats bisection and the cap says so", "[bounded]") {
-  Surface s = bounded::check_surface(testing::wedge(5.0));
-  const auto rep = bounded::protect(s, 300, bounded::delaunay_missing_faces);
+namespace {
+
+/// A box of dimensions d whose six faces are k x k grids of squares, each square split by the
+/// diagonal `diagonal(face, i, j)` chooses (0: from its first corner, 1: the other), outward
+/// oriented.  Every square's four corners are cocircular: the Delaunay triangulation of the
+/// vertices breaks each tie its own way, which need not be the surface's diagonal.
+template <class Choice>
+Surface gridded_box(std::array<double, 3> d, int k, Choice diagonal) {
+  Surface s;
+  std::map<std::array<int, 3>, int> index;  // grid coordinates (0..k per axis) -> vertex
+  const auto vertex = [&](std::array<int, 3> g) {
+    auto [it, fresh] = index.emplace(g, static_cast<int>(s.points.size()));
+    const auto at = [&](int axis) { return g[axis] == k ? d[axis] : d[axis] * g[axis] / k; };  // faces at exactly 0 and d
+    if (fresh) s.points.push_back({at(0), at(1), at(2)});
+    return it->second;
+  };
+  int face = 0;
+  for (int axis = 0; axis < 3; ++axis)
+    for (int side = 0; side < 2; ++side, ++face) {
+      const int u = (axis + 1) % 3, v = (axis + 2) % 3;  // (u, v, axis) right-handed
+      for (int i = 0; i < k; ++i)
+        for (int j = 0; j < k; ++j) {
+          std::array<int, 4> q;
+          const int corner[4][2] = {{i, j}, {i + 1, j}, {i + 1, j + 1}, {i, j + 1}};
+          for (int c = 0; c < 4; ++c) {
+            std::array<int, 3> g{};
+            g[axis] = side * k, g[u] = corner[c][0], g[v] = corner[c][1];
+            q[c] = vertex(g);
+          }
+          if (side == 0) std::swap(q[1], q[3]);  // outward: -axis
+          if (diagonal(face, i, j) == 0) {
+            s.triangles.push_back({q[0], q[1], q[2]});
+            s.triangles.push_back({q[0], q[2], q[3]});
+          } else {
+            s.triangles.push_back({q[0], q[1], q[3]});
+            s.triangles.push_back({q[1], q[2], q[3]});
+          }
+        }
+    }
+  return s;
+}
+
+/// Every triangle of s lies in a face plane of the box [0, d]: the geometry of the box surface.
+bool on_box_faces(const Surface& s, std::array<double, 3> d) {
+  const auto coordinate = [&](int v, int axis) { return axis == 0 ? s.points[v].x : axis == 1 ? s.points[v].y : s.points[v].z; };
+  for (const auto& t : s.triangles) {
+    bool in_a_face = false;
+    for (int axis = 0; axis < 3; ++axis)
+      for (double c : {0.0, d[axis]})
+        in_a_face = in_a_face || (coordinate(t[0], axis) == c && coordinate(t[1], axis) == c && coordinate(t[2], axis) == c);
+    if (!in_a_face) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+TEST_CASE("bounded: ties of coplanar triangles are flipped to the Delaunay triangulation's choice, not split",
+          "[bounded]") {
+  // Issue 16: CGAL's fandisk-box.off (a box, 12 triangles) hit the split cap: midpoints of
+  // cocircular squares make new cocircular squares, each tie a missing face.  Flipping the
+  // diagonal of a coplanar pair to the one the Delaunay triangulation chose protects every
+  // box with no split and leaves its geometry as it was.
+  const std::array<double, 3> d{1.3, 0.7, 1.1};
+  size_t flips = 0;
+  for (int choice = 0; choice < 64; ++choice) {
+    INFO("diagonals " << choice);
+    Surface s = bounded::check_surface(gridded_box(d, 1, [&](int face, int, int) { return (choice >> face) & 1; }));
+    const auto rep = bounded::protect(s, 1000, bounded::delaunay_missing_faces);
+    INFO(rep.summary());
+    CHECK(rep.unprotected == 0);
+    CHECK(rep.splits == 0);
+    CHECK(s.points.size() == 8);
+    CHECK(bounded::delaunay_missing_faces(s).empty());
+    CHECK(on_box_faces(s, d));
+    CHECK_NOTHROW(bounded::check_surface(s));
+    flips += rep.flips;
+  }
+  CHECK(flips > 0);  // some diagonals disagreed with the tie breaking
+  // Finer grids, random diagonals: many ties, still no split.
+  const auto seed = testing::test_seed("bounded tie flips");
+  std::mt19937_64 rng(seed);
+  for (int k : {2, 3, 5}) {
+    std::vector<int> bits(6 * k * k);
+    for (int& b : bits) b = static_cast<int>(rng() & 1);
+    Surface s = bounded::check_surface(gridded_box(d, k, [&](int face, int i, int j) { return bits[(face * k + i) * k + j]; }));
+    const size_t n = s.points.size();
+    const auto rep = bounded::protect(s, 10000, bounded::delaunay_missing_faces);
+    INFO("k " << k << ": " << rep.summary());
+    CHECK(rep.unprotected == 0);
+    CHECK(rep.splits == 0);
+    CHECK(s.points.size() == n);
+    CHECK(bounded::delaunay_missing_faces(s).empty());
+    CHECK(on_box_faces(s, d));
+    CHECK_NOTHROW(bounded::check_surface(s));
+  }
+}
+
+TEST_CASE("bounded: sharp wedges are protected by tie flips, no split, and mesh", "[bounded]") {
+  // Issue 16: the 5-degree wedge used to hit the split cap; its offences were all ties (the
+  // cocircular corners of its rectangular sides), and bisection of a tie makes new ties.
+  for (double degrees : {5.0, 1.0, 0.2}) {
+    INFO(degrees << " degrees");
+    Surface s = bounded::check_surface(testing::wedge(degrees));
+    const auto rep = bounded::protect(s, 300, bounded::delaunay_missing_faces);
+    INFO(rep.summary());
+    CHECK(rep.unprotected == 0);
+    CHECK(rep.splits == 0);
+    CHECK(rep.flips > 0);
+    bounded::PipelineOptions o;
+    o.max_splits = 300;
+    const auto r = bounded::run_pipeline(bounded::check_surface(testing::wedge(degrees)), o);
+    CHECK(r.ok());  // I, R and X validated exactly, no limit or Weight Property violation
+  }
+}
+
+TEST_CASE("bounded: the split cap stops protection and the report says so", "[bounded]") {
+  const auto seed = testing::test_seed("bounded protection cap");
+  Surface s = bounded::check_surface(testing::torus(40, 16, seed));
+  const auto rep = bounded::protect(s, 10, bounded::delaunay_missing_faces);
   CHECK(rep.unprotected > 0);
   CHECK(rep.capped);
-  CHECK(rep.splits >= 300);
+  CHECK(rep.splits >= 10);
   CHECK(rep.summary().find("split cap reached") != std::string::npos);
   bounded::PipelineOptions o;
-  o.max_splits = 300;
-  CHECK_THROWS_AS(bounded::run_pipeline(bounded::check_surface(testing::wedge(5.0)), o), bounded::SurfaceError);
+  o.max_splits = 10;
+  CHECK_THROWS_AS(bounded::run_pipeline(bounded::check_surface(testing::torus(40, 16, seed)), o), bounded::SurfaceError);
 }
 
 TEST_CASE("bounded: BoxGrid returns a superset, with boxes far larger than the grid", "[bounded]") {
