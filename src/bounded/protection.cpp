@@ -405,48 +405,73 @@ namespace {
 /// tie breaking to change back and forth as splits are added elsewhere).
 constexpr size_t kMaxTieFlipsPerTriangle = 4;
 
-/// Surface edge flips that match a tie the Delaunay triangulation broke the other way.  For a
-/// triangle t = (a, b, c) that is not a Delaunay face, and its neighbour t' = (b, a, d) across
-/// an edge ab: if a, b, c, d are coplanar and the quadrilateral acbd is strictly convex (c, d
-/// strictly on either side of line ab, a, b strictly on either side of line cd; all exact), t and
-/// t' are replaced by (c, a, d) and (d, b, c), which cover the same planar region with the same
-/// orientation: the surface's geometry is unchanged.  Every such flip (none creating an edge the
-/// surface has) whose two new triangles are Delaunay faces is a candidate; they are taken in
-/// order (missing triangles by index, their edges in order), each triangle in at most one flip.
-/// Returns the number of flips taken.
-size_t tie_flips(Surface& s, const std::vector<int>& missing, const MissingFaces& missing_faces) {
-  std::map<std::pair<int, int>, std::vector<int>> edge_faces;
+using EdgeFaces = std::map<std::pair<int, int>, std::vector<int>>;
+
+EdgeFaces edge_faces_of(const Surface& s) {
+  EdgeFaces edge_faces;
   for (size_t f = 0; f < s.triangles.size(); ++f)
     for (int k = 0; k < 3; ++k) {
       const int a = s.triangles[f][k], b = s.triangles[f][(k + 1) % 3];
       edge_faces[{std::min(a, b), std::max(a, b)}].push_back(static_cast<int>(f));
     }
-  const auto side = [&](int p, int q, int x, const Vec3<Exact>& n) {  // x's side of line pq, in the plane of normal n
+  return edge_faces;
+}
+
+/// False if a, b, c, d are certainly not coplanar: the interval enclosure of
+/// ((b - a) x (c - a)) . (d - a) excludes 0 (most edges of a curved surface); true: decide exactly.
+bool maybe_coplanar(const Vec3<double>& a, const Vec3<double>& b, const Vec3<double>& c, const Vec3<double>& d) {
+  CGAL::Protect_FPU_rounding<true> upward;
+  const auto iv = [&](const Vec3<double>& p) { return Vec3<FastInterval>{FastInterval(p.x) - a.x, FastInterval(p.y) - a.y, FastInterval(p.z) - a.z}; };
+  const FastInterval o = dot(cross(iv(b), iv(c)), iv(d));
+  return o.inf() <= 0 && o.sup() >= 0;
+}
+
+/// A flip of the edge ab = (t[k], t[k+1]) of triangle t = (a, b, c) with its neighbour
+/// u = (b, a, d): t and u become (c, a, d) and (d, b, c), which cover the same region with the
+/// same orientation when the four points are coplanar and acbd is strictly convex.
+struct Flip {
+  int t, u;
+  Triangle first, second;
+  int d;  ///< u's apex
+};
+
+/// The flip of edge k of triangle t if it keeps the surface's geometry and stays a manifold: a, b,
+/// c, d coplanar, the quadrilateral acbd strictly convex (c, d strictly on either side of line ab,
+/// a, b strictly on either side of line cd), and cd not an edge of the surface.  All exact.
+std::optional<Flip> coplanar_flip(const Surface& s, const EdgeFaces& edge_faces, int t, int k) {
+  const Triangle& tr = s.triangles[t];
+  const int a = tr[k], b = tr[(k + 1) % 3], c = tr[(k + 2) % 3];
+  const auto it = edge_faces.find({std::min(a, b), std::max(a, b)});
+  if (it == edge_faces.end() || it->second.size() != 2) return std::nullopt;
+  const int u = it->second[0] == t ? it->second[1] : it->second[0];
+  int d = -1;
+  for (int v : s.triangles[u])
+    if (v != a && v != b) d = v;
+  if (d < 0 || edge_faces.count({std::min(c, d), std::max(c, d)}) > 0) return std::nullopt;
+  if (!maybe_coplanar(s.points[a], s.points[b], s.points[c], s.points[d])) return std::nullopt;
+  const Vec3<Exact> A = exact(s.points[a]);
+  const Vec3<Exact> n = cross(exact(s.points[b]) - A, exact(s.points[c]) - A);
+  if (sign_of(Exact(dot(n, exact(s.points[d]) - A))) != Sign::zero) return std::nullopt;  // not coplanar
+  const auto side = [&](int p, int q, int x) {  // x's side of line pq, in the plane of normal n
     const Vec3<Exact> P = exact(s.points[p]);
     return sign_of(Exact(dot(cross(exact(s.points[q]) - P, exact(s.points[x]) - P), n)));
   };
-  struct Flip { int t, u; Triangle first, second; };
+  if (side(a, b, c) != Sign::positive || side(a, b, d) != Sign::negative) return std::nullopt;
+  const Sign sa = side(c, d, a), sb = side(c, d, b);
+  if (sa == Sign::zero || sb == Sign::zero || sa == sb) return std::nullopt;  // not strictly convex
+  return Flip{t, u, Triangle{c, a, d}, Triangle{d, b, c}, d};
+}
+
+/// Surface edge flips that match a tie the Delaunay triangulation broke the other way.  For a
+/// triangle t that is not a Delaunay face, every coplanar_flip of one of its edges whose two new triangles are Delaunay faces is a candidate; they are taken in
+/// order (missing triangles by index, their edges in order), each triangle in at most one flip.
+/// Returns the number of flips taken.
+size_t tie_flips(Surface& s, const std::vector<int>& missing, const MissingFaces& missing_faces) {
+  const EdgeFaces edge_faces = edge_faces_of(s);
   std::vector<Flip> candidates;
-  for (int t : missing) {
-    const Triangle tr = s.triangles[t];
-    for (int k = 0; k < 3; ++k) {
-      const int a = tr[k], b = tr[(k + 1) % 3], c = tr[(k + 2) % 3];
-      const auto& faces = edge_faces[{std::min(a, b), std::max(a, b)}];
-      if (faces.size() != 2) continue;
-      const int u = faces[0] == t ? faces[1] : faces[0];
-      int d = -1;
-      for (int v : s.triangles[u])
-        if (v != a && v != b) d = v;
-      if (d < 0 || edge_faces.count({std::min(c, d), std::max(c, d)}) > 0) continue;
-      const Vec3<Exact> A = exact(s.points[a]);
-      const Vec3<Exact> n = cross(exact(s.points[b]) - A, exact(s.points[c]) - A);
-      if (sign_of(Exact(dot(n, exact(s.points[d]) - A))) != Sign::zero) continue;  // not coplanar
-      if (side(a, b, c, n) != Sign::positive || side(a, b, d, n) != Sign::negative) continue;
-      const Sign sa = side(c, d, a, n), sb = side(c, d, b, n);
-      if (sa == Sign::zero || sb == Sign::zero || sa == sb) continue;  // not strictly convex
-      candidates.push_back({t, u, Triangle{c, a, d}, Triangle{d, b, c}});
-    }
-  }
+  for (int t : missing)
+    for (int k = 0; k < 3; ++k)
+      if (auto f = coplanar_flip(s, edge_faces, t, k)) candidates.push_back(*f);
   if (candidates.empty()) return 0;
   // One query of the Delaunay triangulation for every candidate's two new triangles.
   Surface trial;
@@ -469,6 +494,40 @@ size_t tie_flips(Surface& s, const std::vector<int>& missing, const MissingFaces
   return kept;
 }
 
+
+/// Lawson's flips inside the surface's planar regions: an edge between two coplanar triangles
+/// whose quadrilateral is strictly convex and not locally Delaunay (the apex of one strictly
+/// inside the other's circumcircle, i.e. its equator sphere; exact) is flipped, pass after pass
+/// (edges in index order, each triangle at most once a pass) until none is left.  The geometry
+/// is unchanged (coplanar_flip), and each maximal planar region ends with a Delaunay
+/// triangulation of its vertices constrained by its boundary.  Terminates: each region is a
+/// plane triangulation with a fixed vertex set, and a flip of a non-locally-Delaunay edge makes
+/// the lifted triangulation strictly lower (Lawson 1977; Cheng, Dey, Shewchuk, Delaunay Mesh
+/// Generation, Section 2.3), of which there are finitely many.  Returns the number of flips.
+size_t coplanar_delaunay_flips(Surface& s) {
+  size_t total = 0;
+  for (;;) {
+    const EdgeFaces edge_faces = edge_faces_of(s);
+    std::vector<char> used(s.triangles.size(), 0);
+    size_t flips = 0;
+    for (const auto& [e, faces] : edge_faces) {
+      if (faces.size() != 2 || used[faces[0]] || used[faces[1]]) continue;
+      const int t = faces[0];
+      int k = 0;
+      while (k < 3 && !(std::min(s.triangles[t][k], s.triangles[t][(k + 1) % 3]) == e.first &&
+                        std::max(s.triangles[t][k], s.triangles[t][(k + 1) % 3]) == e.second))
+        ++k;
+      const auto f = coplanar_flip(s, edge_faces, t, k);
+      if (!f) continue;
+      if (power_sign(filtered_equator(s.points, s.triangles[t]), s.points[f->d]) != Sign::negative) continue;
+      used[f->t] = used[f->u] = 1;
+      s.triangles[f->t] = f->first, s.triangles[f->u] = f->second;
+      ++flips;
+    }
+    if (flips == 0) return total;
+    total += flips;
+  }
+}
 }  // namespace
 
 std::string ProtectionReport::summary() const {
@@ -476,6 +535,7 @@ std::string ProtectionReport::summary() const {
   os << "protection: " << initial_unprotected << " of " << initial_triangles
      << " boundary triangles had a vertex in their equator sphere; " << splits << " edge splits in " << rounds
      << " rounds";
+  if (planar_flips > 0) os << "; " << planar_flips << " coplanar edges flipped to Delaunay";
   if (flips > 0) os << "; " << flips << " coplanar edges flipped to the Delaunay triangulation's tie breaking";
   if (kind == ProtectingSphere::pencil && pencil_protected > 0)
     os << "; " << pencil_protected << " triangles protected by a pencil sphere (their equator sphere holds a vertex)";
@@ -502,6 +562,10 @@ ProtectionReport protect(Surface& s, size_t max_splits, const MissingFaces& miss
     const auto d = s.points[a] - s.points[b];
     return squared_norm(d);
   };
+  // The input's planar regions made Delaunay by flips first (no vertex added, the geometry
+  // unchanged): a CAD part's fan-triangulated faces offend less.  Not repeated after splits,
+  // whose halves are coplanar when a midpoint is exact (bisection keeps its own structure).
+  r.planar_flips = coplanar_delaunay_flips(s);
   for (;;) {
     const BoxGrid pg = point_grid(s.points);
     auto bad = unprotected_in(s.points, pg, s.triangles);
@@ -638,7 +702,7 @@ ProtectionReport protect(Surface& s, size_t max_splits, const MissingFaces& miss
     }
     s.triangles = std::move(next);
   }
-  if (r.splits > 0) {
+  if (r.splits > 0 || r.flips > 0 || r.planar_flips > 0) {
     const bool reoriented = s.reoriented;
     s = check_surface(std::move(s));
     s.reoriented = reoriented;

@@ -122,6 +122,7 @@ struct ProtectionReport {
   size_t pencil_protected = 0;  ///< at the end: triangles protected by a pencil sphere (kind pencil)
   size_t splits = 0;       ///< edges split (each adds one vertex and two triangles)
   size_t flips = 0;        ///< coplanar surface edges flipped to the Delaunay triangulation's tie breaking
+  size_t planar_flips = 0; ///< Lawson flips in the input's planar regions (edges not locally Delaunay)
   size_t rounds = 0;
   size_t unprotected = 0;  ///< offending (or missing) triangles left (0 = conforming)
   size_t missing_faces = 0;  ///< at the last check: protected triangles the Delaunay triangulation left out (ties)
@@ -130,7 +131,9 @@ struct ProtectionReport {
   std::string summary() const;
 };
 
-/// Makes the surface protected by edge bisection.  Procedure, per round: find every offending
+/// Makes the surface protected by edge bisection.  First the input's planar regions are made
+/// Delaunay by Lawson flips (exactly coplanar neighbours only: the geometry is unchanged, and
+/// the flips terminate).  Then, per round: find every offending
 /// triangle (exactly) and choose one edge of each: the longest edge whose diametral sphere
 /// contains the offending vertex (the edge it encroaches), else the longest edge; visit them
 /// by decreasing length (ties by index) and mark each chosen edge for splitting unless a

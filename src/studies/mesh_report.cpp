@@ -98,7 +98,7 @@ nlohmann::json mesh_report(const std::string& surface, const bounded::PipelineOp
           {"B", {{"vertices", r.B.vertices}, {"triangles", r.B.triangles}, {"input_vertices", r.input.points.size()},
                  {"input_triangles", r.input.triangles.size()}, {"reoriented", r.input.reoriented},
                  {"splits", r.protection.splits}, {"initially_unprotected", r.protection.initial_unprotected},
-                 {"pencil_protected", r.protection.pencil_protected}, {"tie_flips", r.protection.flips},
+                 {"pencil_protected", r.protection.pencil_protected}, {"tie_flips", r.protection.flips}, {"planar_flips", r.protection.planar_flips},
                  {"ratio_min", r.B.ratio_min}, {"ratio_avg", r.B.ratio_avg}, {"ratio_max", r.B.ratio_max},
                  {"seconds", r.seconds_B}}},
           {"I", stage(r.I, r.stats_I, r.valid_I, r.seconds_I)},

@@ -136,6 +136,39 @@ TEST_CASE("bounded: ties of coplanar triangles are flipped to the Delaunay trian
   }
 }
 
+TEST_CASE("bounded: Lawson flips make the input's planar regions Delaunay first, geometry unchanged", "[bounded]") {
+  // A gridded box whose face-interior vertices are jittered within their face (seeded) and
+  // whose squares take random diagonals: many coplanar pairs are not locally Delaunay.
+  const std::array<double, 3> d{1.3, 0.7, 1.1};
+  const auto seed = testing::test_seed("bounded planar flips");
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-0.3, 0.3);
+  const int k = 4;
+  std::vector<int> bits(6 * k * k);
+  for (int& b : bits) b = static_cast<int>(rng() & 1);
+  Surface s = gridded_box(d, k, [&](int face, int i, int j) { return bits[(face * k + i) * k + j]; });
+  for (auto& p : s.points) {
+    double* c[3] = {&p.x, &p.y, &p.z};
+    int on_faces = 0;
+    for (int axis = 0; axis < 3; ++axis) on_faces += (*c[axis] == 0 || *c[axis] == d[axis]) ? 1 : 0;
+    if (on_faces != 1) continue;  // box edges and corners stay
+    for (int axis = 0; axis < 3; ++axis)
+      if (*c[axis] != 0 && *c[axis] != d[axis]) *c[axis] += u(rng) * d[axis] / k;
+  }
+  s = bounded::check_surface(std::move(s));
+  const size_t before = bounded::unprotected_triangles(s.points, s.triangles).size();
+  const size_t n = s.points.size();
+  const auto rep = bounded::protect(s, 10000, bounded::delaunay_missing_faces);
+  INFO(rep.summary());
+  CHECK(rep.planar_flips > 0);
+  CHECK(rep.initial_unprotected < before);
+  CHECK(rep.unprotected == 0);
+  CHECK(on_box_faces(s, d));
+  CHECK_NOTHROW(bounded::check_surface(s));
+  CHECK(bounded::delaunay_missing_faces(s).empty());
+  if (rep.splits == 0) CHECK(s.points.size() == n);
+}
+
 TEST_CASE("bounded: sharp wedges are protected by tie flips, no split, and mesh", "[bounded]") {
   // Issue 16: the 5-degree wedge used to hit the split cap; its offences were all ties (the
   // cocircular corners of its rectangular sides), and bisection of a tie makes new ties.
