@@ -1,0 +1,153 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# Crash-safe outputs (issue 18, deliverable 5, the SIGKILL part): `sliverkit exude --weights
+# --mesh` and `sliverkit mesh --out` are killed with SIGKILL at moments spread uniformly over an
+# uninterrupted run's duration (seeded: SLIVERKIT_SEED).  After every kill, each file under an
+# output's own name must be the uninterrupted run's (the outputs are deterministic and written to
+# NAME.tmp, then renamed): the same bytes, or for the JSON/CSV reports, which carry run times,
+# the same values but the times.  Never a partial or corrupt file under the output name.  A NAME.tmp left behind shows the kill landed during a write; such kills are
+# counted, as are kills after the run had finished.  Usage: test_kill_outputs.sh /path/to/sliverkit
+source "$(dirname "$0")/../support/cli_lib.sh" "$1"
+
+seed=${SLIVERKIT_SEED:-20261218}
+echo "[seed] kill outputs: SLIVERKIT_SEED=$seed"
+kills=${SLIVERKIT_KILLS:-16}  # per command
+
+# A jittered icosphere-like surface (an octahedron subdivided 4 times, projected to the unit
+# sphere, radii 1 +- 0.01 from a fixed hash): about 500 vertices, about a second of `mesh`.
+awk 'function key(a, b) { return a < b ? a "," b : b "," a }
+function mid(a, b,   k, x, y, z, r) {
+  k = key(a, b); if (k in M) return M[k]
+  x = X[a] + X[b]; y = Y[a] + Y[b]; z = Z[a] + Z[b]; r = sqrt(x * x + y * y + z * z)
+  X[n] = x / r; Y[n] = y / r; Z[n] = z / r; M[k] = n; return n++
+}
+BEGIN {
+  n = 6; split("1 -1 0 0 0 0", xs, " "); split("0 0 1 -1 0 0", ys, " "); split("0 0 0 0 1 -1", zs, " ")
+  for (i = 0; i < 6; ++i) { X[i] = xs[i + 1]; Y[i] = ys[i + 1]; Z[i] = zs[i + 1] }
+  split("0 2 4 2 1 4 1 3 4 3 0 4 2 0 5 1 2 5 3 1 5 0 3 5", f, " ")
+  m = 8; for (i = 0; i < 24; ++i) F[i] = f[i + 1]
+  for (level = 0; level < 4; ++level) {
+    k = 0
+    for (t = 0; t < m; ++t) {
+      a = F[3 * t]; b = F[3 * t + 1]; c = F[3 * t + 2]
+      ab = mid(a, b); bc = mid(b, c); ca = mid(c, a)
+      G[k++] = a; G[k++] = ab; G[k++] = ca; G[k++] = ab; G[k++] = b; G[k++] = bc
+      G[k++] = ca; G[k++] = bc; G[k++] = c; G[k++] = ab; G[k++] = bc; G[k++] = ca
+    }
+    m = k / 3; for (i = 0; i < k; ++i) F[i] = G[i]
+  }
+  printf "OFF\n%d %d 0\n", n, m
+  for (i = 0; i < n; ++i) { r = 1 + 0.01 * (((i * 7919) % 101) / 50 - 1); printf "%.17g %.17g %.17g\n", r * X[i], r * Y[i], r * Z[i] }
+  for (t = 0; t < m; ++t) printf "3 %d %d %d\n", F[3 * t], F[3 * t + 1], F[3 * t + 2]
+}' >"$tmp/ball.off"
+"$sk" points --n 3000 --rho0 2 --seed 7 --out "$tmp/p.pts" >/dev/null 2>&1
+check "points for the exude runs" test -s "$tmp/p.pts"
+check "a surface for the mesh runs" test -s "$tmp/ball.off"
+
+now_ms() { echo $(( $(date +%s%N) / 1000000 )); }
+
+# same_output A B: B is the uninterrupted run's file A: the same bytes; for the reports, which
+# carry run times, the same JSON with every "seconds..." value dropped, or a CSV with the same
+# rows and the same fields except those that parse as times.
+same_output() {
+  case $1 in
+    *.json | *.csv)
+      python3 - "$1" "$2" <<'PYCMP'
+import csv, json, sys
+a, b = sys.argv[1], sys.argv[2]
+def untimed(x):
+    if isinstance(x, dict):
+        return {k: untimed(v) for k, v in x.items() if "second" not in k}
+    if isinstance(x, list):
+        return [untimed(v) for v in x]
+    return x
+try:
+    if a.endswith(".json"):
+        same = untimed(json.load(open(a))) == untimed(json.load(open(b)))
+    else:
+        ra, rb = list(csv.reader(open(a))), list(csv.reader(open(b)))
+        header = ra[0] if ra else []
+        timed = {i for i, h in enumerate(header) if "second" in h}
+        strip = lambda rows: [[v for i, v in enumerate(r) if i not in timed] for r in rows]
+        same = len(ra) == len(rb) and ra[:1] == rb[:1] and strip(ra) == strip(rb)
+except Exception:
+    same = False
+sys.exit(0 if same else 1)
+PYCMP
+      ;;
+    *) cmp -s "$1" "$2" ;;
+  esac
+}
+
+# same_tree A B: every file of A is in B and same_output, and B has no other file.
+same_tree() {
+  [ "$(cd "$1" && find . -type f | sort)" = "$(cd "$2" && find . -type f | sort)" ] || return 1
+  local o
+  for o in $(cd "$1" && find . -type f); do same_output "$1/$o" "$2/$o" || return 1; done
+}
+
+# run_one NAME OUTDIR: the command NAME writing into OUTDIR, in the foreground.
+run_one() {
+  case $1 in
+    exude) "$sk" exude --points "$tmp/p.pts" --quiet --weights "$2/w.txt" --mesh "$2/final.vtu" >/dev/null 2>&1 ;;
+    mesh) "$sk" mesh "$tmp/ball.off" --out "$2/out" --no-figure --quiet >/dev/null 2>&1 ;;
+  esac
+}
+
+# Delays: `kills` fractions in (0, 1), uniform, from the seed.
+fractions=$(awk -v s="$seed" -v n="$kills" 'BEGIN { srand(s); for (i = 0; i < n; ++i) printf "%.6f\n", rand() }')
+
+total_during_write=0
+for cmd in exude mesh; do
+  ref="$tmp/ref_$cmd"
+  mkdir -p "$ref"
+  t0=$(now_ms)
+  run_one "$cmd" "$ref"
+  rc=$?
+  duration=$(( $(now_ms) - t0 ))
+  check "$cmd: the uninterrupted run succeeds (${duration} ms)" test "$rc" -eq 0
+  mkdir -p "$tmp/again_$cmd"
+  run_one "$cmd" "$tmp/again_$cmd"
+  check "$cmd: two uninterrupted runs write the same outputs (bytes; reports up to run times)" same_tree "$ref" "$tmp/again_$cmd"
+  outputs=$(cd "$ref" && find . -type f | sort)
+  check "$cmd: the run writes outputs" test -n "$outputs"
+  bad=0 during_write=0 finished=0 partial_runs=0 i=0
+  for f in $fractions; do
+    i=$((i + 1))
+    d="$tmp/kill_${cmd}_$i"
+    mkdir -p "$d"
+    delay=$(awk -v f="$f" -v t="$duration" 'BEGIN { printf "%.3f", f * t / 1000 }')
+    run_one "$cmd" "$d" &
+    pid=$!
+    sleep "$delay"
+    # run_one is a subshell function: kill the sliverkit process it runs, then the subshell.
+    pkill -KILL -P "$pid" 2>/dev/null
+    kill -KILL "$pid" 2>/dev/null
+    wait "$pid" 2>/dev/null
+    if [ -n "$(find "$d" -name '*.tmp')" ]; then during_write=$((during_write + 1)); fi
+    present=0
+    for o in $outputs; do
+      if [ -e "$d/$o" ]; then
+        present=$((present + 1))
+        if ! same_output "$d/$o" "$ref/$o"; then
+          echo "  kill $i of $cmd after ${delay} s: $o differs from the uninterrupted run's"
+          bad=$((bad + 1))
+        fi
+      fi
+    done
+    # Any file under another final name (not NAME.tmp) would be unexplained.
+    for o in $(cd "$d" && find . -type f ! -name '*.tmp' | sort); do
+      if ! echo "$outputs" | grep -qxF "$o"; then
+        echo "  kill $i of $cmd: unexpected file $o"
+        bad=$((bad + 1))
+      fi
+    done
+    if [ "$present" -eq "$(echo "$outputs" | wc -l)" ]; then finished=$((finished + 1)); elif [ "$present" -gt 0 ]; then partial_runs=$((partial_runs + 1)); fi
+  done
+  echo "  $cmd: $kills kills over ${duration} ms: $during_write during a write (NAME.tmp left), $partial_runs with some outputs complete, $finished after every output was written"
+  total_during_write=$((total_during_write + during_write))
+  check "$cmd: after every kill, each file under an output name is the uninterrupted run's" test "$bad" -eq 0
+done
+echo "  kills that landed during a write, in all: $total_during_write"
+
+exit $fail
