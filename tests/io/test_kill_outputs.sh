@@ -5,7 +5,7 @@
 # uninterrupted run's duration (seeded: SLIVERKIT_SEED).  After every kill, each file under an
 # output's own name must be the uninterrupted run's (the outputs are deterministic and written to
 # NAME.tmp, then renamed): the same bytes, or for the JSON/CSV reports, which carry run times,
-# the same values but the times.  Never a partial or corrupt file under the output name.  A NAME.tmp left behind shows the kill landed during a write; such kills are
+# the same values but the times (table.md too).  Never a partial or corrupt file under the output name.  A NAME.tmp left behind shows the kill landed during a write; such kills are
 # counted, as are kills after the run had finished.  Usage: test_kill_outputs.sh /path/to/sliverkit
 source "$(dirname "$0")/../support/cli_lib.sh" "$1"
 
@@ -47,8 +47,8 @@ check "a surface for the mesh runs" test -s "$tmp/ball.off"
 now_ms() { echo $(( $(date +%s%N) / 1000000 )); }
 
 # same_output A B: B is the uninterrupted run's file A: the same bytes; for the reports, which
-# carry run times, the same JSON with every "seconds..." value dropped, or a CSV with the same
-# rows and the same fields except those that parse as times.
+# carry run times, the same JSON with every "seconds..." value dropped, a CSV with the same rows
+# and fields except the "seconds" columns, a Markdown table the same but its "N.N s" times.
 same_output() {
   case $1 in
     *.json | *.csv)
@@ -75,6 +75,7 @@ except Exception:
 sys.exit(0 if same else 1)
 PYCMP
       ;;
+    *.md) cmp -s <(sed -E 's/[0-9]+(\.[0-9]+)? s /T s /g' "$1") <(sed -E 's/[0-9]+(\.[0-9]+)? s /T s /g' "$2") ;;  # run-time column
     *) cmp -s "$1" "$2" ;;
   esac
 }
