@@ -2,9 +2,11 @@
 #include "exudation/critical_weight.hpp"
 
 #include "geometry/critical_weight.hpp"
+#include "geometry/number.hpp"
 
 #include <cmath>
 #include <stdexcept>
+#include <type_traits>
 
 namespace sliverkit::exudation {
 namespace {
@@ -24,8 +26,14 @@ FT critical_weight(const Mesh& mesh, int p, const std::array<Ref, 4>& cell) {
   std::array<geometry::WeightedPoint<FT>, 4> x;
   const geometry::Vec3<FT> pp = weighted_cell(mesh, p, cell, &x);
   const auto w = geometry::critical_weight(pp, x);
-  if (!w) throw std::logic_error("pump: a flat cell in the triangulation");
-  return *w;
+  if (w) return *w;
+  if constexpr (std::is_same_v<FT, double>) {
+    // The cell is flat in double (vertices a few ulps apart, issue 18's degenerate inputs) but
+    // not in exact arithmetic, where a cell of the regular triangulation has positive volume:
+    // the exact critical weight, rounded, is the proposal (floating point may propose).
+    return geometry::nearest_double(critical_weight<Exact>(mesh, p, cell));
+  }
+  throw std::logic_error("pump: a flat cell in the triangulation");
 }
 template double critical_weight(const Mesh&, int, const std::array<Ref, 4>&);
 template Exact critical_weight(const Mesh&, int, const std::array<Ref, 4>&);

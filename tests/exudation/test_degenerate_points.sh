@@ -1,0 +1,67 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# Degenerate periodic point sets through `sliverkit exude` (issue 18, deliverable 3, the
+# periodic part): perfect cubic and FCC lattices (Delaunay triangulations degenerate
+# everywhere), BCC (not degenerate: the control), points one ulp from another point, points one
+# ulp from the unit cube's faces (the periodic wrap) and coordinates over many binades.  Each
+# must end with the exact validation passed (regular, Weight Property, equal to CGAL's rebuild)
+# under --check cross and --check exact; under --check cross the double proposals' mismatches are
+# counted and the exact answer wins (the ulp pairs make double wrong: before this test, a cell
+# flat in double stopped the run with "internal error: pump: a flat cell").
+# Usage: test_degenerate_points.sh /path/to/sliverkit
+source "$(dirname "$0")/../support/cli_lib.sh" "$1"
+
+seed=${SLIVERKIT_SEED:-20261218}
+echo "[seed] degenerate points: SLIVERKIT_SEED=$seed"
+python3 - "$tmp" "$seed" <<'PYGEN'
+import itertools, math, random, sys
+out, seed = sys.argv[1], int(sys.argv[2])
+def write(name, pts):
+    with open(f"{out}/{name}.xyz", "w") as f:
+        for p in pts:
+            f.write("%.17g %.17g %.17g\n" % p)
+k = 6
+cells = list(itertools.product(range(k), repeat=3))
+lattice = lambda basis: [((i + a) / k, (j + b) / k, (l + c) / k) for i, j, l in cells for a, b, c in basis]
+write("cubic", lattice([(0, 0, 0)]))
+write("fcc", lattice([(0, 0, 0), (0.5, 0.5, 0), (0.5, 0, 0.5), (0, 0.5, 0.5)]))
+write("bcc", lattice([(0, 0, 0), (0.5, 0.5, 0.5)]))
+rng = random.Random(seed)
+u = [(rng.random(), rng.random(), rng.random()) for _ in range(300)]
+write("ulp_pairs", u + [(math.nextafter(p[0], 2), p[1], p[2]) for p in u[:20]])
+write("ulp_faces", u + [(math.nextafter(1.0, 0), 0.5, 0.5), (0.0, 0.25, 0.75), (5e-324, 0.3, 0.3),
+                        (0.7, math.nextafter(1.0, 0), 0.1), (0.2, 0.6, math.nextafter(1.0, 0))])
+write("binades", [(p[0] * 1e-6 if i % 3 == 0 else p[0], p[1] * 1e-3 if i % 5 == 0 else p[1], p[2])
+                  for i, p in enumerate(u)])
+PYGEN
+
+# valid FILE.json: the exact validation passed; prints the mismatch count.
+valid() {
+  python3 - "$1" <<'PYCHK'
+import json, sys
+d = json.load(open(sys.argv[1]))
+v = d["validation"]
+ok = v["regular_exact"] and v["weight_property_exact"] and v["equals_cgal_rebuild"] and not v["problem"] \
+     and d["decision_counters"]["exact_invariant_violations"] == 0
+print(d["mismatches"])
+sys.exit(0 if ok else 1)
+PYCHK
+}
+
+for set in cubic fcc bcc ulp_pairs ulp_faces binades; do
+  for check in cross exact; do
+    "$sk" exude --points "$tmp/$set.xyz" --check "$check" --seed "$seed" --quiet --json >"$tmp/$set.$check.json" 2>"$tmp/err"
+    rc=$?
+    check "$set, --check $check: exit 0 ($(head -c 160 "$tmp/err"))" test "$rc" -eq 0
+    m=$(valid "$tmp/$set.$check.json")
+    check "$set, --check $check: validated exactly ($m mismatches)" test $? -eq 0
+    [ "$set" = ulp_pairs ] && [ "$check" = cross ] && mismatches=$m
+  done
+  # Exact decisions are the truth: both modes end with the same weights.
+  "$sk" exude --points "$tmp/$set.xyz" --check cross --seed "$seed" --quiet --weights "$tmp/$set.cross.w" >/dev/null 2>&1
+  "$sk" exude --points "$tmp/$set.xyz" --check exact --seed "$seed" --quiet --weights "$tmp/$set.exact.w" >/dev/null 2>&1
+  check "$set: --check cross and --check exact give the same weights" cmp -s "$tmp/$set.cross.w" "$tmp/$set.exact.w"
+done
+check "ulp pairs: double proposals were wrong and counted (${mismatches:-none} mismatches)" test "${mismatches:-0}" -gt 0
+
+exit $fail
