@@ -646,12 +646,7 @@ ProtectionReport protect(Surface& s, size_t max_splits, const MissingFaces& miss
     std::sort(cand.begin(), cand.end(), [](const Candidate& x, const Candidate& y) {
       return x.length2 != y.length2 ? x.length2 > y.length2 : x.triangle < y.triangle;
     });
-    std::map<std::pair<int, int>, std::vector<int>> edge_faces;
-    for (size_t f = 0; f < s.triangles.size(); ++f)
-      for (int k = 0; k < 3; ++k) {
-        const int a = s.triangles[f][k], b = s.triangles[f][(k + 1) % 3];
-        edge_faces[{std::min(a, b), std::max(a, b)}].push_back(static_cast<int>(f));
-      }
+    EdgeFaces edge_faces = edge_faces_of(s);
     std::vector<char> touched(s.triangles.size(), 0);
     std::map<std::pair<int, int>, int> split_at;  // edge -> new vertex
     for (const auto& c : cand) {

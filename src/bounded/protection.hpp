@@ -50,8 +50,8 @@ struct SphereShiftReport {
 ///    empty circumsphere of that size (a Delaunay face): the equator condition is sufficient,
 ///    not necessary.  Only triangles with no such sphere are split.  Not a termination
 ///    guarantee: it protects some surfaces bisection alone does not (issue 16's note: the kit's
-///    hog_small, CGAL's cactus, blob-closed, fandisk-box), others still cascade (a thin torus
-///    tube, sharp creases).  Experimental: `sliverkit mesh --protecting-sphere pencil`.
+///    hog_small, CGAL's cactus, blob-closed), others still cascade (a thin torus tube, sharp
+///    creases).  Experimental: `sliverkit mesh --protecting-sphere pencil`.
 enum class ProtectingSphere { equator, pencil };
 /// The pencil spheres considered, by protection and by certify_conformity: |s| |n| <= k R.
 inline constexpr double kPencilReach = 2;

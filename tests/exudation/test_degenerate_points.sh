@@ -50,7 +50,8 @@ PYCHK
 
 for set in cubic fcc bcc ulp_pairs ulp_faces binades; do
   for check in cross exact; do
-    "$sk" exude --points "$tmp/$set.xyz" --check "$check" --seed "$seed" --quiet --json >"$tmp/$set.$check.json" 2>"$tmp/err"
+    "$sk" exude --points "$tmp/$set.xyz" --check "$check" --seed "$seed" --quiet --json --weights "$tmp/$set.$check.w" \
+      >"$tmp/$set.$check.json" 2>"$tmp/err"
     rc=$?
     check "$set, --check $check: exit 0 ($(head -c 160 "$tmp/err"))" test "$rc" -eq 0
     m=$(valid "$tmp/$set.$check.json")
@@ -58,8 +59,6 @@ for set in cubic fcc bcc ulp_pairs ulp_faces binades; do
     [ "$set" = ulp_pairs ] && [ "$check" = cross ] && mismatches=$m
   done
   # Exact decisions are the truth: both modes end with the same weights.
-  "$sk" exude --points "$tmp/$set.xyz" --check cross --seed "$seed" --quiet --weights "$tmp/$set.cross.w" >/dev/null 2>&1
-  "$sk" exude --points "$tmp/$set.xyz" --check exact --seed "$seed" --quiet --weights "$tmp/$set.exact.w" >/dev/null 2>&1
   check "$set: --check cross and --check exact give the same weights" cmp -s "$tmp/$set.cross.w" "$tmp/$set.exact.w"
 done
 check "ulp pairs: double proposals were wrong and counted (${mismatches:-none} mismatches)" test "${mismatches:-0}" -gt 0
