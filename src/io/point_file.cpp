@@ -18,6 +18,7 @@ namespace {
 
 constexpr const char* kMagic = "sliverkit-points";
 constexpr const char* kVersion = "1";
+constexpr const char* kWeightsMagic = "sliverkit-weights";
 
 [[noreturn]] void fail(const std::string& name, long line, const std::string& what) {
   throw PointFileError(name + ":" + std::to_string(line) + ": " + what);
@@ -142,7 +143,9 @@ std::vector<geometry::Vec3<double>> parse_pts(const std::string& text, const std
     fail(name, 1, std::string("bad header, expected '") + kMagic + " 1 <count>'");
   std::vector<geometry::Vec3<double>> pts;
   std::vector<long> where;
-  pts.reserve(static_cast<size_t>(std::min<long>(count, 1L << 26)));
+  // One point per line: never reserve more than the file has lines (a header announcing
+  // 10^12 points on a 60-byte file made this reserve 1.5 GB; found by tests/fuzz).
+  pts.reserve(static_cast<size_t>(std::min<long>(count, static_cast<long>(lines.size()))));
   size_t k = 1;
   for (; k < lines.size() && static_cast<long>(pts.size()) < count; ++k) {
     const auto tok = tokens_of(lines[k].begin, lines[k].end);
@@ -233,8 +236,52 @@ std::vector<geometry::Vec3<double>> read_points(const std::string& path) {
   return parse_points(ss.str(), path, format);
 }
 
+std::vector<double> parse_weights(const std::string& text, const std::string& name) {
+  const auto lines = lines_of(text);
+  if (lines.empty()) fail(name, 1, std::string("empty file, expected the header '") + kWeightsMagic + " 1 <count>'");
+  const auto head = tokens_of(lines[0].begin, lines[0].end);
+  long count = 0;
+  if (head.size() != 3 || head[0] != kWeightsMagic || head[1] != kVersion || !parse_count(head[2], count))
+    fail(name, 1, std::string("bad header, expected '") + kWeightsMagic + " 1 <count>'");
+  std::vector<double> w;
+  w.reserve(static_cast<size_t>(std::min<long>(count, static_cast<long>(lines.size()))));
+  size_t k = 1;
+  for (; k < lines.size() && static_cast<long>(w.size()) < count; ++k) {
+    const auto tok = tokens_of(lines[k].begin, lines[k].end);
+    const long line = lines[k].number;
+    if (tok.empty()) fail(name, line, "blank line inside the weight list");
+    if (tok.size() != 1) fail(name, line, "expected one weight, found " + std::to_string(tok.size()) + " fields");
+    const char* s = tok[0].c_str();
+    char* end = nullptr;
+    errno = 0;
+    const double v = std::strtod(s, &end);
+    if (end == s || *end != '\0') fail(name, line, "not a number: " + quoted(tok[0]));
+    if (std::isnan(v)) fail(name, line, "NaN is not a weight: " + quoted(tok[0]));
+    if (std::isinf(v))
+      fail(name, line, (errno == ERANGE ? "too large for a double: " : "infinite weight: ") + quoted(tok[0]));
+    w.push_back(v);
+  }
+  if (static_cast<long>(w.size()) < count)
+    fail(name, lines.back().number,
+         "the header announces " + std::to_string(count) + " weights, the file ends after " +
+             std::to_string(w.size()));
+  for (; k < lines.size(); ++k)
+    if (!tokens_of(lines[k].begin, lines[k].end).empty())
+      fail(name, lines[k].number, "more weights than the header's count " + std::to_string(count));
+  return w;
+}
+
+std::vector<double> read_weights(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw PointFileError(path + ":0: cannot open the file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  if (in.bad()) throw PointFileError(path + ":0: read error");
+  return parse_weights(ss.str(), path);
+}
+
 std::string format_weights(const std::vector<double>& weights) {
-  std::string s = "sliverkit-weights 1 " + std::to_string(weights.size()) + "\n";
+  std::string s = std::string(kWeightsMagic) + " " + kVersion + " " + std::to_string(weights.size()) + "\n";
   char buf[64];
   for (double x : weights) {
     std::snprintf(buf, sizeof buf, "%a\n", x);

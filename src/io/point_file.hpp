@@ -47,4 +47,15 @@ std::vector<geometry::Vec3<double>> read_points(const std::string& path);
 /// "sliverkit-weights 1 N", then N weights as C99 hex floats, one per line (bit-exact).
 std::string format_weights(const std::vector<double>& weights);
 
+/// Parses the content of a weights file (`name` in messages): the header
+/// "sliverkit-weights 1 N", then N lines of one number each (hex floats as written, or any
+/// decimal strtod reads, correctly rounded), then only blank lines.  Any finite double is a
+/// weight here (which weights are admissible is the Weight Property's business, elsewhere).
+/// PointFileError "<name>:<line>: ..." on a bad header, a wrong count, a blank line or text
+/// in the list, NaN, an infinity or a number too large for a double.
+std::vector<double> parse_weights(const std::string& text, const std::string& name);
+
+/// Reads the weights file at `path`; PointFileError "<path>:0: ..." when it cannot be opened.
+std::vector<double> read_weights(const std::string& path);
+
 }  // namespace sliverkit::io

@@ -12,6 +12,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <random>
 #include <tuple>
 
@@ -157,6 +158,62 @@ TEST_CASE("malformed .pts files are rejected naming file and line", "[io]") {
   CHECK(error_of("sliverkit-points 1 1\n-nan 0x1p-2 0x1p-3\n", "b.pts", f) == "b.pts:2: NaN is not a coordinate: '-nan'");
   // Trailing blank lines are fine.
   CHECK(parse_points("sliverkit-points 1 1\n0x1p-1 0x1p-2 0x1p-3\n\n\n", "b.pts", f).size() == 1);
+}
+
+namespace {
+
+std::string weights_error_of(const std::string& text, const std::string& name) {
+  try {
+    parse_weights(text, name);
+  } catch (const PointFileError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST_CASE("weights files round-trip bit-exactly, any finite double", "[io]") {
+  std::mt19937_64 g(sliverkit::testing::test_seed("weights round trip"));
+  std::vector<double> w{0.0, -0.0, 0x1p-1074, -0x1p-1074, std::nextafter(0x1p-1022, 0.0), 1.0 / 3.0,
+                        -2.5, 1e300, -std::numeric_limits<double>::max(), std::numeric_limits<double>::max()};
+  for (int i = 0; i < 500; ++i) w.push_back((g() % 2 ? -1 : 1) * random_unit_double(g) * std::ldexp(1.0, int(g() % 64) - 32));
+  const std::string text = format_weights(w);
+  const auto back = parse_weights(text, "mem");
+  REQUIRE(back.size() == w.size());
+  for (size_t i = 0; i < w.size(); ++i) REQUIRE(bits(back[i]) == bits(w[i]));
+  CHECK(format_weights(back) == text);
+  CHECK(parse_weights(format_weights({}), "mem").empty());
+  // Decimals are read too (correctly rounded); trailing blank lines and CRLF are fine.
+  CHECK(parse_weights("sliverkit-weights 1 2\r\n0.1\r\n-1e-3\r\n\n", "mem") == std::vector<double>{0.1, -1e-3});
+  const auto path = (std::filesystem::temp_directory_path() / "sliverkit_test_weights.weights").string();
+  {
+    std::ofstream out(path, std::ios::binary);
+    out << text;
+  }
+  CHECK(read_weights(path).size() == w.size());
+  std::filesystem::remove(path);
+  CHECK_THROWS_WITH(read_weights(path), Catch::Contains("sliverkit_test_weights.weights:0: cannot open"));
+}
+
+TEST_CASE("malformed weights files are rejected naming file and line", "[io]") {
+  CHECK(weights_error_of("", "w") == "w:1: empty file, expected the header 'sliverkit-weights 1 <count>'");
+  CHECK(weights_error_of("sliverkit-points 1 1\n0x1p-1\n", "w") == "w:1: bad header, expected 'sliverkit-weights 1 <count>'");
+  CHECK(weights_error_of("sliverkit-weights 2 1\n0x1p-1\n", "w").rfind("w:1: bad header", 0) == 0);
+  CHECK(weights_error_of("sliverkit-weights 1 -1\n", "w").rfind("w:1: bad header", 0) == 0);
+  CHECK(weights_error_of("sliverkit-weights 1 3\n0x1p-1\n0x1p-2\n", "w") ==
+        "w:3: the header announces 3 weights, the file ends after 2");
+  CHECK(weights_error_of("sliverkit-weights 1 1\n0x1p-1\n0x1p-2\n", "w") == "w:3: more weights than the header's count 1");
+  CHECK(weights_error_of("sliverkit-weights 1 2\n0x1p-1\n\n0x1p-2\n", "w") == "w:3: blank line inside the weight list");
+  CHECK(weights_error_of("sliverkit-weights 1 1\n0x1p-1 0x1p-2\n", "w") == "w:2: expected one weight, found 2 fields");
+  CHECK(weights_error_of("sliverkit-weights 1 2\n0x1p-1\n0x1q-2\n", "w") == "w:3: not a number: '0x1q-2'");
+  CHECK(weights_error_of("sliverkit-weights 1 1\n-nan\n", "w") == "w:2: NaN is not a weight: '-nan'");
+  CHECK(weights_error_of("sliverkit-weights 1 1\ninf\n", "w") == "w:2: infinite weight: 'inf'");
+  CHECK(weights_error_of("sliverkit-weights 1 1\n1e999\n", "w") == "w:2: too large for a double: '1e999'");
+  CHECK(weights_error_of("sliverkit-weights 1 1\n0x1p+1024\n", "w") == "w:2: too large for a double: '0x1p+1024'");
+  // A huge count on a short file is an error, not an allocation.
+  CHECK(weights_error_of("sliverkit-weights 1 999999999999\n0x1p-1\n", "w") ==
+        "w:2: the header announces 999999999999 weights, the file ends after 1");
 }
 
 // Speed: experiments/bench_statistics_io (benchmarks, not timed tests).
