@@ -15,6 +15,26 @@ bool all_digits(const std::string& s) {
   return true;
 }
 
+/// `text` for an error message: quoted, at most 40 characters, control characters as '?'.
+std::string shown(const std::string& text) {
+  std::string s = "'";
+  for (char c : text.substr(0, 40)) s += (static_cast<unsigned char>(c) < 32 || c == 127) ? '?' : c;
+  return s + (text.size() > 40 ? "...'" : "'");
+}
+
+/// Rejects a value whose numerator or denominator (in lowest terms) has more than kMaxDigits digits.
+const mpq_class& bounded(const mpq_class& q, const std::string& whole) {
+  static const mpz_class limit = [] {
+    mpz_class l;
+    mpz_ui_pow_ui(l.get_mpz_t(), 10, kMaxDigits);
+    return l;
+  }();
+  if (abs(q.get_num()) >= limit || q.get_den() >= limit)
+    throw ParseError("number too large or too precise: " + shown(whole) + " (its numerator and denominator in lowest terms " +
+                     "may have at most " + std::to_string(kMaxDigits) + " digits)");
+  return q;
+}
+
 mpq_class parse_decimal(const std::string& text, const std::string& whole) {
   // [sign] digits [. digits] [e|E [sign] digits]
   std::string s = text;
@@ -33,8 +53,13 @@ mpq_class parse_decimal(const std::string& text, const std::string& whole) {
       eneg = e[0] == '-';
       e = e.substr(1);
     }
-    if (!all_digits(e) || e.size() > 6) throw ParseError("malformed exponent in number '" + whole + "'");
-    exponent = std::stol(e) * (eneg ? -1 : 1);
+    if (!all_digits(e)) throw ParseError("malformed exponent in number " + shown(whole));
+    const size_t nonzero = e.find_first_not_of('0');
+    const std::string significant = nonzero == std::string::npos ? "0" : e.substr(nonzero);
+    if (significant.size() > 6 || std::stol(significant) > kMaxExponent)
+      throw ParseError("exponent out of range in number " + shown(whole) + " (at most " +
+                       std::to_string(kMaxExponent) + " in absolute value)");
+    exponent = std::stol(significant) * (eneg ? -1 : 1);
   }
   std::string intpart = s, frac;
   const auto dot = s.find('.');
@@ -44,7 +69,7 @@ mpq_class parse_decimal(const std::string& text, const std::string& whole) {
   }
   if ((intpart.empty() && frac.empty()) || (!intpart.empty() && !all_digits(intpart)) ||
       (!frac.empty() && !all_digits(frac)))
-    throw ParseError("not a number: '" + whole + "'");
+    throw ParseError("not a number: " + shown(whole));
   mpz_class num(intpart + frac == "" ? "0" : intpart + frac, 10);
   exponent -= static_cast<long>(frac.size());
   mpz_class scale;
@@ -60,18 +85,18 @@ mpq_class parse_rational(const std::string& text) {
   if (text.empty()) throw ParseError("empty number");
   std::string lower;
   for (char c : text) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (lower.find("nan") != std::string::npos) throw ParseError("NaN is not allowed: '" + text + "'");
-  if (lower.find("inf") != std::string::npos) throw ParseError("infinity is not allowed: '" + text + "'");
+  if (lower.find("nan") != std::string::npos) throw ParseError("NaN is not allowed: " + shown(text));
+  if (lower.find("inf") != std::string::npos) throw ParseError("infinity is not allowed: " + shown(text));
   const auto slash = text.find('/');
-  if (slash == std::string::npos) return parse_decimal(text, text);
+  if (slash == std::string::npos) return bounded(parse_decimal(text, text), text);
   const mpq_class num = parse_decimal(text.substr(0, slash), text);
   const std::string den_text = text.substr(slash + 1);
-  if (!all_digits(den_text)) throw ParseError("malformed denominator in '" + text + "'");
+  if (!all_digits(den_text)) throw ParseError("malformed denominator in " + shown(text));
   const mpz_class den(den_text, 10);
-  if (den == 0) throw ParseError("zero denominator in '" + text + "'");
+  if (den == 0) throw ParseError("zero denominator in " + shown(text));
   mpq_class q = num / mpq_class(den);
   q.canonicalize();
-  return q;
+  return bounded(q, text);
 }
 
 }  // namespace sliverkit::io
