@@ -11,7 +11,11 @@
 #include <CGAL/Surface_mesh.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
 #include <map>
 #include <numeric>
 #include <sstream>
@@ -132,6 +136,141 @@ void check_combinatorics(const Surface& s) {
   }
 }
 
+/// The kit's reader of ASCII OFF (read_surface's .off; surface.hpp states the grammar).
+/// CGAL 5.5's OFF reader is not used: fuzzing it through read_surface (tests/fuzz) found a
+/// 30-byte file announcing 10^9 vertices (it resizes its vectors to the header's counts
+/// before reading, and its header's halfedge estimate int(2.1 * (V + F + 10)) overflows),
+/// casts of out-of-range doubles to indices, and colour entries read past the end of a line's
+/// numbers.  This reader is strict: what it accepts, CGAL's reads the same way (the fuzz
+/// oracle checks it).  Errors: "<path>:<line>: <problem>".
+class OffReader {
+ public:
+  OffReader(const std::string& path, const std::string& text) : path_(path), text_(text) {}
+
+  void read(std::vector<Vec3<double>>& points, std::vector<Triangle>& triangles) {
+    if (!next_line()) fail(1, "empty file, expected 'OFF'");
+    if (tok_[0] != "OFF") {
+      static const char* variants[] = {"COFF", "NOFF", "CNOFF", "STOFF", "4OFF", "nOFF", "SKEL"};
+      for (const char* v : variants)
+        if (tok_[0] == v)
+          fail(line_, std::string("the OFF variant '") + v + "' is not supported (plain ASCII OFF: 'OFF', then 'V F E')");
+      fail(line_, "expected 'OFF', found " + shown(tok_[0]));
+    }
+    std::vector<std::string> counts(tok_.begin() + 1, tok_.end());
+    if (counts.empty()) {
+      if (!next_line()) fail(line_, "the file ends before the counts 'V F E'");
+      counts = tok_;
+    }
+    if (counts[0] == "BINARY") fail(line_, "binary OFF is not supported (plain ASCII OFF only)");
+    if (counts.size() != 3) fail(line_, "expected the counts 'V F E', found " + std::to_string(counts.size()) + " fields");
+    const long long nv = integer(counts[0], "vertex count");
+    const long long nf = integer(counts[1], "face count");
+    integer(counts[2], "edge count");
+    // Each vertex and face is a line of its own: no more is reserved than the file has lines.
+    const long long lines_left = static_cast<long long>(std::count(text_.begin() + static_cast<long>(pos_), text_.end(), '\n')) + 1;
+    points.reserve(static_cast<size_t>(std::min(nv, lines_left)));
+    for (long long i = 0; i < nv; ++i) {
+      if (!next_line()) fail(line_, "the file ends after " + std::to_string(i) + " of " + std::to_string(nv) + " vertices");
+      if (tok_.size() != 3) fail(line_, "vertex " + std::to_string(i) + ": expected 3 coordinates, found " + std::to_string(tok_.size()));
+      points.push_back({coordinate(tok_[0]), coordinate(tok_[1]), coordinate(tok_[2])});
+    }
+    triangles.reserve(static_cast<size_t>(std::min(nf, lines_left)));
+    for (long long f = 0; f < nf; ++f) {
+      if (!next_line()) fail(line_, "the file ends after " + std::to_string(f) + " of " + std::to_string(nf) + " faces");
+      const long long n = integer(tok_[0], "face size");
+      if (n != 3) fail(line_, "face " + std::to_string(f) + " has " + tok_[0] + " vertices (triangle meshes only)");
+      if (tok_.size() < 4) fail(line_, "face " + std::to_string(f) + ": expected 3 vertex indices, found " + std::to_string(tok_.size() - 1));
+      Triangle t;
+      for (int k = 0; k < 3; ++k) {
+        const long long v = integer(tok_[1 + k], "vertex index");
+        if (v >= nv) fail(line_, "face " + std::to_string(f) + ": vertex index " + tok_[1 + k] + " is out of range (" + std::to_string(nv) + " vertices)");
+        t[k] = static_cast<int>(v);
+      }
+      for (size_t k = 4; k < tok_.size(); ++k) coordinate(tok_[k]);  // a colour: numbers, ignored
+      triangles.push_back(t);
+    }
+    if (next_line()) fail(line_, "more than the header's " + std::to_string(nf) + " faces");
+  }
+
+ private:
+  [[noreturn]] void fail(long line, const std::string& what) const {
+    throw SurfaceError(path_ + ":" + std::to_string(line) + ": " + what);
+  }
+
+  static std::string shown(const std::string& token) {
+    std::string s = "'";
+    for (char c : token.substr(0, 40)) s += (static_cast<unsigned char>(c) < 32 || c == 127) ? '?' : c;
+    return s + (token.size() > 40 ? "...'" : "'");
+  }
+
+  static bool space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
+
+  /// The tokens of the next line holding any (a '#' token starts a comment to the end of the
+  /// line; a '#' inside a token is an error); false at the end of the file.
+  bool next_line() {
+    while (pos_ < text_.size()) {
+      const size_t end = std::min(text_.find('\n', pos_), text_.size());
+      ++line_;
+      tok_.clear();
+      for (size_t i = pos_; i < end;) {
+        while (i < end && space(text_[i])) ++i;
+        const size_t b = i;
+        while (i < end && !space(text_[i])) ++i;
+        if (i == b) break;
+        if (text_[b] == '#') break;
+        tok_.emplace_back(text_, b, i - b);
+        if (tok_.back().find('#') != std::string::npos) fail(line_, "'#' inside " + shown(tok_.back()) + " (a comment starts after a space)");
+      }
+      pos_ = end + 1;
+      if (!tok_.empty()) return true;
+    }
+    return false;
+  }
+
+  /// A non-negative decimal integer (digits only, below 2^31).
+  long long integer(const std::string& t, const char* what) const {
+    if (t.empty() || t.size() > 10 || t.find_first_not_of("0123456789") != std::string::npos)
+      fail(line_, std::string("the ") + what + " is not a non-negative integer below 2^31: " + shown(t));
+    const long long v = std::stoll(t);
+    if (v >= (1LL << 31)) fail(line_, std::string("the ") + what + " is not a non-negative integer below 2^31: " + shown(t));
+    return v;
+  }
+
+  /// A finite decimal number: [+-] digits [. digits] [e [+-] digits] (no hex, inf or nan),
+  /// within the range of doubles (no overflow, no underflow), read correctly rounded.
+  double coordinate(const std::string& t) const {
+    size_t i = 0;
+    if (i < t.size() && (t[i] == '+' || t[i] == '-')) ++i;
+    const size_t int_begin = i;
+    while (i < t.size() && std::isdigit(static_cast<unsigned char>(t[i]))) ++i;
+    size_t digits = i - int_begin;
+    if (i < t.size() && t[i] == '.') {
+      const size_t frac_begin = ++i;
+      while (i < t.size() && std::isdigit(static_cast<unsigned char>(t[i]))) ++i;
+      digits += i - frac_begin;
+    }
+    bool ok = digits > 0;
+    if (ok && i < t.size() && (t[i] == 'e' || t[i] == 'E')) {
+      ++i;
+      if (i < t.size() && (t[i] == '+' || t[i] == '-')) ++i;
+      const size_t exp_begin = i;
+      while (i < t.size() && std::isdigit(static_cast<unsigned char>(t[i]))) ++i;
+      ok = i > exp_begin;
+    }
+    if (!ok || i != t.size()) fail(line_, "not a decimal number: " + shown(t));
+    errno = 0;
+    const double v = std::strtod(t.c_str(), nullptr);
+    if (errno == ERANGE || !std::isfinite(v)) fail(line_, "the number " + shown(t) + " is outside the range of doubles");
+    return v;
+  }
+
+  const std::string& path_;
+  const std::string& text_;
+  size_t pos_ = 0;
+  long line_ = 0;
+  std::vector<std::string> tok_;
+};
+
 }  // namespace
 
 Surface check_surface(Surface s) {
@@ -173,6 +312,16 @@ Surface read_surface(const std::string& path) {
     std::ifstream probe(path);
     if (!probe) throw SurfaceError("cannot open surface file '" + path + "'");
   }
+  Surface s;
+  if (ext == "off") {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (in.bad()) throw SurfaceError("cannot read surface file '" + path + "'");
+    const std::string content = text.str();
+    OffReader(path, content).read(s.points, s.triangles);
+    return check_surface(std::move(s));
+  }
   bool ok = false;
   try {
     ok = CGAL::IO::read_polygon_soup(path, pts, polys, CGAL::parameters::verbose(false));
@@ -180,7 +329,6 @@ Surface read_surface(const std::string& path) {
     ok = false;
   }
   if (!ok) throw SurfaceError("cannot read surface file '" + path + "' (malformed " + ext + ")");
-  Surface s;
   s.points.reserve(pts.size());
   for (const auto& p : pts) s.points.push_back({p.x(), p.y(), p.z()});
   for (size_t f = 0; f < polys.size(); ++f) {

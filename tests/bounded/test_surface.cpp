@@ -8,6 +8,8 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <string>
 #include <utility>
 
@@ -55,4 +57,53 @@ TEST_CASE("bounded: bad surfaces are rejected with a one-line reason", "[bounded
   CHECK(bounded::check_surface(inward).reoriented);
   CHECK_THROWS_AS(bounded::read_surface("/nonexistent/surface.off"), bounded::SurfaceError);
   CHECK_THROWS_AS(bounded::read_surface("surface.xyz"), bounded::SurfaceError);
+}
+
+namespace {
+
+/// read_surface of `text` written to a temporary .off file: the error message, or "" when read.
+std::string off_error(const std::string& text) {
+  const std::string path = (std::filesystem::temp_directory_path() / "sliverkit_test_surface.off").string();
+  {
+    std::ofstream out(path, std::ios::binary);
+    out << text;
+  }
+  std::string msg;
+  try {
+    bounded::read_surface(path);
+  } catch (const bounded::SurfaceError& e) {
+    msg = e.what();
+  }
+  std::filesystem::remove(path);
+  const std::string prefix = path + ":";
+  return msg.rfind(prefix, 0) == 0 ? msg.substr(prefix.size()) : msg;
+}
+
+const std::string kTetOff = "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n";
+
+}  // namespace
+
+TEST_CASE("bounded: the kit's OFF reader accepts plain OFF and names the line of a defect", "[bounded]") {
+  CHECK(off_error(kTetOff) == "");
+  CHECK(off_error("# comment\n\nOFF 4 4 0 # counts\n0 0 0\n1 0 0 # v1\n0 1 0\n0 0 1\n3 0 2 1 255 0 0\n3 0 1 3\n"
+                  "3 1 2 3\r\n3 0 3 2\n\n# end\n") == "");
+  CHECK(off_error("") == "1: empty file, expected 'OFF'");
+  CHECK(off_error("COFF\n4 4 0\n") == "1: the OFF variant 'COFF' is not supported (plain ASCII OFF: 'OFF', then 'V F E')");
+  CHECK(off_error("OFF BINARY\n") == "1: binary OFF is not supported (plain ASCII OFF only)");
+  CHECK(off_error("OFF\n4 4\n") == "2: expected the counts 'V F E', found 2 fields");
+  // A header announcing more than the file holds: an error, and no more reserved than the file has lines.
+  CHECK(off_error("OFF\n1000000000 1000000000 0\n0 0 0\n") == "3: the file ends after 1 of 1000000000 vertices");
+  CHECK(off_error("OFF\n-4 4 0\n") == "2: the vertex count is not a non-negative integer below 2^31: '-4'");
+  CHECK(off_error("OFF\n4 4 0\n0 0 0\n1 0\n") == "4: vertex 1: expected 3 coordinates, found 2");
+  CHECK(off_error("OFF\n4 4 0\n0 0 0\n1 0 nan\n") == "4: not a decimal number: 'nan'");
+  CHECK(off_error("OFF\n4 4 0\n0 0 0\n1 0 0x1p3\n") == "4: not a decimal number: '0x1p3'");
+  CHECK(off_error("OFF\n4 4 0\n0 0 0\n1 0 1e999\n") == "4: the number '1e999' is outside the range of doubles");
+  CHECK(off_error("OFF\n4 4 0\n0 0 0#c\n") == "3: '#' inside '0#c' (a comment starts after a space)");
+  CHECK(off_error("OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n4 0 1 2 3\n") == "7: face 0 has 4 vertices (triangle meshes only)");
+  CHECK(off_error("OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 4\n") ==
+        "7: face 0: vertex index 4 is out of range (4 vertices)");
+  CHECK(off_error("OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 -2\n") ==
+        "7: the vertex index is not a non-negative integer below 2^31: '-2'");
+  CHECK(off_error("OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 2\n") == "7: the file ends after 1 of 2 faces");
+  CHECK(off_error(kTetOff + "3 0 1 2\n") == "11: more than the header's 4 faces");
 }
