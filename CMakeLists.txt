@@ -122,3 +122,4 @@ target_link_libraries(make_datasets PRIVATE CGAL::CGAL)
 # ---- tests ----
 enable_testing()
 add_subdirectory(tests)
+add_subdirectory(tests/fuzz)
