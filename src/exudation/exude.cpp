@@ -122,6 +122,7 @@ Decision fast_decision(const Mesh& mesh, int p, const Exact& limit, const ExudeO
 void cross_check_pump(const Mesh& mesh, int p, const PumpTrajectory<double>& fast,
                       const PumpTrajectory<Certified>& exact, double current, const Exact& limit, ExudeResult& r) {
   DecisionCounters& count = r.counters;
+  const size_t outcome_mismatches_before = count.argmax_mismatches + count.inside_mismatches + count.limit_mismatches;
   // Which cell is absorbed, in order (over the pops both made below the limit).
   const size_t pops = std::max(fast.steps.size(), exact.steps.size());
   for (size_t i = 0; i < pops; ++i) {
@@ -172,6 +173,12 @@ void cross_check_pump(const Mesh& mesh, int p, const PumpTrajectory<double>& fas
     ++count.limit_mismatches;
     log_mismatch(r, mesh, p, "limit", "double weight above the limit min(omega0^2 N(p)^2, cap) = " + limit.get_str());
   }
+  // The pump's outcome (the cells absorbed, the weight within its interval and the limit):
+  // had double been trusted here, this pump would have ended otherwise.  A pop-order
+  // mismatch alone need not change the outcome (e.g. equal keys popped in another order).
+  ++count.outcomes;
+  if (count.argmax_mismatches + count.inside_mismatches + count.limit_mismatches > outcome_mismatches_before)
+    ++count.outcome_changes;
 }
 
 /// --check exact and cross: the certified sweep decides (interval filter, exact rationals on

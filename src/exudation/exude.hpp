@@ -80,6 +80,10 @@ struct DecisionCounters {
   size_t limit = 0, limit_mismatches = 0;            ///< weight <= the limit (omega0^2 N(p)^2, cap), exactly
   size_t accept = 0, accept_mismatches = 0;          ///< polish: new star minimum > current (beyond the papers)
   size_t exact_invariant_violations = 0;             ///< must stay 0: the mathematics
+  /// Pumps compared, and those whose outcome double alone would have changed (an argmax,
+  /// inside or limit mismatch: other cells absorbed, or a weight outside the exact interval
+  /// or above the limit).  Not decisions of their own: not in total() or mismatches().
+  size_t outcomes = 0, outcome_changes = 0;
   size_t total() const { return pops + invariant_checks + argmax + inside + limit + accept; }
   size_t mismatches() const {
     return pop_mismatches + invariant_violations + argmax_mismatches + inside_mismatches + limit_mismatches +

@@ -17,7 +17,8 @@ nlohmann::json decision_counters_json(const exudation::DecisionCounters& c) {
           {"invariant_checks", c.invariant_checks}, {"invariant_violations", c.invariant_violations},
           {"argmax", c.argmax}, {"argmax_mismatches", c.argmax_mismatches},
           {"inside", c.inside}, {"inside_mismatches", c.inside_mismatches},
-          {"limit", c.limit}, {"limit_mismatches", c.limit_mismatches}};
+          {"limit", c.limit}, {"limit_mismatches", c.limit_mismatches},
+          {"pumps_compared", c.outcomes}, {"pumps_changed_had_double_been_trusted", c.outcome_changes}};
 }
 
 nlohmann::json mismatch_log_json(const std::vector<exudation::MismatchRecord>& log) {

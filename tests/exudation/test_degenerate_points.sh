@@ -13,27 +13,7 @@ source "$(dirname "$0")/../support/cli_lib.sh" "$1"
 
 seed=${SLIVERKIT_SEED:-20261218}
 echo "[seed] degenerate points: SLIVERKIT_SEED=$seed"
-python3 - "$tmp" "$seed" <<'PYGEN'
-import itertools, math, random, sys
-out, seed = sys.argv[1], int(sys.argv[2])
-def write(name, pts):
-    with open(f"{out}/{name}.xyz", "w") as f:
-        for p in pts:
-            f.write("%.17g %.17g %.17g\n" % p)
-k = 6
-cells = list(itertools.product(range(k), repeat=3))
-lattice = lambda basis: [((i + a) / k, (j + b) / k, (l + c) / k) for i, j, l in cells for a, b, c in basis]
-write("cubic", lattice([(0, 0, 0)]))
-write("fcc", lattice([(0, 0, 0), (0.5, 0.5, 0), (0.5, 0, 0.5), (0, 0.5, 0.5)]))
-write("bcc", lattice([(0, 0, 0), (0.5, 0.5, 0.5)]))
-rng = random.Random(seed)
-u = [(rng.random(), rng.random(), rng.random()) for _ in range(300)]
-write("ulp_pairs", u + [(math.nextafter(p[0], 2), p[1], p[2]) for p in u[:20]])
-write("ulp_faces", u + [(math.nextafter(1.0, 0), 0.5, 0.5), (0.0, 0.25, 0.75), (5e-324, 0.3, 0.3),
-                        (0.7, math.nextafter(1.0, 0), 0.1), (0.2, 0.6, math.nextafter(1.0, 0))])
-write("binades", [(p[0] * 1e-6 if i % 3 == 0 else p[0], p[1] * 1e-3 if i % 5 == 0 else p[1], p[2])
-                  for i, p in enumerate(u)])
-PYGEN
+python3 "$(dirname "$0")/../support/degenerate_sets.py" "$tmp" "$seed"
 
 # valid FILE.json: the exact validation passed; prints the mismatch count.
 valid() {

@@ -48,6 +48,15 @@ TEST_CASE("the mismatch counter fires on a corrupted fast path", "[exudation][mi
   CHECK(r1.counters.mismatches() > 0);
   CHECK(r1.counters.pop_mismatches > 0);
   CHECK_FALSE(r1.log.empty());
+  // Every pump compared; the corrupted argmax changes outcomes, the honest run's none (this
+  // input has no mismatch), and a changed outcome is always a counted argmax/inside/limit one.
+  CHECK(r0.counters.outcomes == r0.pumped);
+  CHECK(r1.counters.outcomes == r1.pumped);
+  CHECK(r0.counters.mismatches() == 0);
+  CHECK(r0.counters.outcome_changes == 0);
+  CHECK(r1.counters.outcome_changes > 0);
+  CHECK(r1.counters.outcome_changes <= r1.counters.argmax_mismatches + r1.counters.inside_mismatches +
+                                          r1.counters.limit_mismatches);
   // the exact answer wins: same weights as the honest run
   CHECK(r1.weights == r0.weights);
   CHECK(triangulation::is_regular_exact(corrupt.snapshot()).ok);
