@@ -3,6 +3,7 @@
 #include "bounded/surface.hpp"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/IO/PLY/PLY_reader.h>
 #include <CGAL/IO/polygon_soup_io.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
@@ -271,6 +272,227 @@ class OffReader {
   std::vector<std::string> tok_;
 };
 
+/// The guard in front of CGAL 5.5's PLY reader (read_surface's .ply).  Reading its code
+/// (CGAL/IO/PLY.h, PLY/PLY_reader.h) for what fuzzing read_surface would hit: a 'property'
+/// line before any 'element' calls back() on an empty vector; a list's size is read from the
+/// file and the list resized to it before its entries are read (a 4-byte count of 2^31 on a
+/// 200-byte file: 8 GB, then 2^31 failing reads), and at the end of the file the size is an
+/// uninitialised variable; an element's count ('element face 10^18' with no property) is looped
+/// over with nothing to read; a vertex property x, y or z that is not float or double, or a
+/// colour or halfedge property of an unexpected type, is a null pointer dereferenced.  This
+/// reads the header as CGAL does and walks the body with CGAL's own value reader, rejecting
+/// those inputs (each of which CGAL's reader also fails on, when it does not crash) with a
+/// message; "" when CGAL may read the file.
+class PlyGuard {
+ public:
+  explicit PlyGuard(const std::string& text) : in_(text), size_(text.size()) {}
+
+  std::string hazard() {
+    const bool read = header();
+    if (orphan_) return problem_;  // CGAL's header reader has already failed on it
+    if (!read) return "";          // CGAL's header reader rejects the file: nothing to guard
+    if (!end_header_) return "no 'end_header' line";
+    if (!types_ok()) return problem_;
+    const Probe probe(format_);
+    for (const auto& e : elements_) {
+      if (e.number > remaining())
+        return "element '" + e.name + "' announces " + std::to_string(e.number) + " items, more than the " +
+               std::to_string(remaining()) + " bytes after them";
+      for (std::size_t j = 0; j < e.number; ++j)
+        for (const auto& p : e.props) {
+          if (p.list) {
+            const std::size_t n = read_size(probe, p.size);
+            if (in_.fail()) return "the file ends or is malformed inside element '" + e.name + "' (item " + std::to_string(j) + ")";
+            if (n > remaining())
+              return "element '" + e.name + "' item " + std::to_string(j) + " has a list of " + std::to_string(n) +
+                     " entries, more than the " + std::to_string(remaining()) + " bytes after it";
+            for (std::size_t i = 0; i < n && !in_.fail(); ++i) skip(probe, p.value);
+          } else {
+            skip(probe, p.value);
+          }
+          if (in_.fail()) return "the file ends or is malformed inside element '" + e.name + "' (item " + std::to_string(j) + ")";
+        }
+    }
+    return "";
+  }
+
+ private:
+  enum class Kind { int8, uint8, int16, uint16, int32, uint32, float32, float64, none };
+  struct Property {
+    std::string name;
+    bool list = false;
+    Kind size = Kind::none, value = Kind::none;
+  };
+  struct Element {
+    std::string name;
+    std::size_t number = 0;
+    std::vector<Property> props;
+  };
+  /// CGAL's reader of one value (PLY_read_number::read<T>: ASCII through >>, chars through
+  /// short, floats through CGAL's iformat; binary with the file's byte order).
+  struct Probe : CGAL::IO::internal::PLY_read_number {
+    explicit Probe(std::size_t format) : PLY_read_number("", format) {}
+    void get(std::istream&) const override {}
+    template <class T>
+    T value(std::istream& s) const {
+      return this->template read<T>(s);
+    }
+  };
+
+  /// At most 40 characters, control characters as '?' (names in messages).
+  static std::string printable(const std::string& t) {
+    std::string s;
+    for (char c : t.substr(0, 40)) s += (static_cast<unsigned char>(c) < 32 || c == 127) ? '?' : c;
+    return t.size() > 40 ? s + "..." : s;
+  }
+
+  static Kind kind(const std::string& t) {
+    if (t == "char" || t == "int8") return Kind::int8;
+    if (t == "uchar" || t == "uint8") return Kind::uint8;
+    if (t == "short" || t == "int16") return Kind::int16;
+    if (t == "ushort" || t == "uint16") return Kind::uint16;
+    if (t == "int" || t == "int32") return Kind::int32;
+    if (t == "uint" || t == "uint32") return Kind::uint32;
+    if (t == "float" || t == "float32") return Kind::float32;
+    if (t == "double" || t == "float64") return Kind::float64;
+    return Kind::none;
+  }
+
+  std::size_t remaining() {
+    const auto at = in_.tellg();
+    return at < 0 ? 0 : size_ - static_cast<std::size_t>(at);
+  }
+
+  /// PLY_reader::init, line for line: false where it returns false.
+  bool header() {
+    std::string line;
+    std::size_t number = 0;
+    while (std::getline(in_, line)) {
+      std::istringstream iss(line);
+      ++number;
+      if (number == 1) {
+        std::string signature;
+        if (!(iss >> signature) || signature != "ply") return false;
+      } else if (number == 2) {
+        std::string tag, format, version;
+        if (!(iss >> tag >> format >> version)) return false;
+        if (format == "ascii") format_ = 0;
+        else if (format == "binary_little_endian") format_ = 1;
+        else if (format == "binary_big_endian") format_ = 2;
+        else return false;
+      } else {
+        std::string keyword;
+        if (!(iss >> keyword)) return false;
+        if (keyword == "property") {
+          std::string type, name;
+          if (!(iss >> type >> name)) return false;
+          Property p;
+          if (type == "list") {
+            std::string index_type;
+            p.list = true;
+            p.size = kind(name);
+            name.clear();
+            if (!(iss >> index_type >> name)) return false;
+            p.value = kind(index_type);
+            if (p.size == Kind::float32 || p.size == Kind::float64 || p.size == Kind::none || p.value == Kind::none)
+              continue;  // CGAL skips the property
+          } else {
+            p.value = kind(type);
+            if (p.value == Kind::none) continue;  // CGAL skips the property
+          }
+          p.name = name;
+          if (elements_.empty()) {
+            orphan_ = true;
+            problem_ = "a 'property' line before any 'element' line";
+            return true;
+          }
+          elements_.back().props.push_back(p);
+        } else if (keyword == "element") {
+          std::string type;
+          std::size_t n = 0;
+          if (!(iss >> type >> n)) return false;
+          elements_.push_back({printable(type), n, {}});
+        } else if (keyword == "end_header") {
+          end_header_ = true;
+          break;
+        }
+      }
+    }
+    return true;
+  }
+
+  static const Property* first(const Element& e, const std::string& name) {
+    for (const auto& p : e.props)
+      if (p.name == name) return &p;
+    return nullptr;
+  }
+
+  static bool scalar(const Property* p, Kind k) { return p && !p->list && p->value == k; }
+
+  /// The properties read_PLY assigns through a cast that must not fail: colours (uchar) when
+  /// the element has them, a vertex's x, y, z (float or double), a halfedge's source and
+  /// target (uint).
+  bool types_ok() {
+    for (const auto& e : elements_) {
+      const auto wrong = [&](const std::string& name, const char* type) {
+        problem_ = "element '" + e.name + "': property '" + printable(name) + "' must be " + type;
+        return false;
+      };
+      const bool vertex = e.name == "vertex" || e.name == "vertices", face = e.name == "face" || e.name == "faces";
+      if (vertex || face) {
+        const auto u8 = [&](const char* n) { return scalar(first(e, n), Kind::uint8); };
+        if ((u8("red") || u8("r")) && (u8("green") || u8("g")) && (u8("blue") || u8("b"))) {
+          const bool full = u8("red");
+          for (const char* n : full ? std::initializer_list<const char*>{"red", "green", "blue"}
+                                    : std::initializer_list<const char*>{"r", "g", "b"})
+            if (first(e, n) && !u8(n)) return wrong(n, "uchar");
+        }
+      }
+      if (vertex)
+        for (const char* n : {"x", "y", "z"})
+          if (const Property* p = first(e, n); p && !scalar(p, Kind::float32) && !scalar(p, Kind::float64))
+            return wrong(n, "float or double");
+      if (e.name == "halfedge")
+        for (const char* n : {"source", "target"})
+          if (const Property* p = first(e, n); p && !scalar(p, Kind::uint32)) return wrong(n, "uint");
+    }
+    return true;
+  }
+
+  std::size_t read_size(const Probe& p, Kind k) {
+    switch (k) {
+      case Kind::int8: return static_cast<std::size_t>(p.value<boost::int8_t>(in_));
+      case Kind::uint8: return static_cast<std::size_t>(p.value<boost::uint8_t>(in_));
+      case Kind::int16: return static_cast<std::size_t>(p.value<boost::int16_t>(in_));
+      case Kind::uint16: return static_cast<std::size_t>(p.value<boost::uint16_t>(in_));
+      case Kind::int32: return static_cast<std::size_t>(p.value<boost::int32_t>(in_));
+      case Kind::uint32: return static_cast<std::size_t>(p.value<boost::uint32_t>(in_));
+      default: return 0;
+    }
+  }
+
+  void skip(const Probe& p, Kind k) {
+    switch (k) {
+      case Kind::int8: p.value<boost::int8_t>(in_); break;
+      case Kind::uint8: p.value<boost::uint8_t>(in_); break;
+      case Kind::int16: p.value<boost::int16_t>(in_); break;
+      case Kind::uint16: p.value<boost::uint16_t>(in_); break;
+      case Kind::int32: p.value<boost::int32_t>(in_); break;
+      case Kind::uint32: p.value<boost::uint32_t>(in_); break;
+      case Kind::float32: p.value<float>(in_); break;
+      case Kind::float64: p.value<double>(in_); break;
+      case Kind::none: break;
+    }
+  }
+
+  std::istringstream in_;
+  std::size_t size_;
+  std::size_t format_ = 0;
+  bool end_header_ = false, orphan_ = false;
+  std::string problem_;
+  std::vector<Element> elements_;
+};
+
 }  // namespace
 
 Surface check_surface(Surface s) {
@@ -321,6 +543,13 @@ Surface read_surface(const std::string& path) {
     const std::string content = text.str();
     OffReader(path, content).read(s.points, s.triangles);
     return check_surface(std::move(s));
+  }
+  if (ext == "ply") {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    const std::string problem = PlyGuard(text.str()).hazard();
+    if (!problem.empty()) throw SurfaceError("cannot read surface file '" + path + "' (malformed ply: " + problem + ")");
   }
   bool ok = false;
   try {

@@ -61,9 +61,10 @@ TEST_CASE("bounded: bad surfaces are rejected with a one-line reason", "[bounded
 
 namespace {
 
-/// read_surface of `text` written to a temporary .off file: the error message, or "" when read.
-std::string off_error(const std::string& text) {
-  const std::string path = (std::filesystem::temp_directory_path() / "sliverkit_test_surface.off").string();
+/// read_surface of `text` written to a temporary file (extension `ext`): the error message
+/// (without the path and ':' when it starts with them), or "" when read.
+std::string surface_error(const std::string& text, const std::string& ext) {
+  const std::string path = (std::filesystem::temp_directory_path() / ("sliverkit_test_surface." + ext)).string();
   {
     std::ofstream out(path, std::ios::binary);
     out << text;
@@ -78,6 +79,8 @@ std::string off_error(const std::string& text) {
   const std::string prefix = path + ":";
   return msg.rfind(prefix, 0) == 0 ? msg.substr(prefix.size()) : msg;
 }
+
+std::string off_error(const std::string& text) { return surface_error(text, "off"); }
 
 const std::string kTetOff = "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n";
 
@@ -106,4 +109,30 @@ TEST_CASE("bounded: the kit's OFF reader accepts plain OFF and names the line of
         "7: the vertex index is not a non-negative integer below 2^31: '-2'");
   CHECK(off_error("OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 2\n") == "7: the file ends after 1 of 2 faces");
   CHECK(off_error(kTetOff + "3 0 1 2\n") == "11: more than the header's 4 faces");
+}
+
+TEST_CASE("bounded: PLY files CGAL's reader would crash on are rejected first", "[bounded]") {
+  const std::string head = "ply\nformat ascii 1.0\n";
+  const std::string vertices = "element vertex 4\nproperty float x\nproperty float y\nproperty float z\n";
+  const std::string faces = "element face 4\nproperty list uchar int vertex_indices\nend_header\n";
+  const std::string body = "0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n";
+  CHECK(surface_error(head + vertices + faces + body, "ply") == "");
+  const auto malformed = [](const std::string& text) {
+    const std::string msg = surface_error(text, "ply");
+    const auto at = msg.find("(malformed ply: ");
+    return at == std::string::npos ? msg : msg.substr(at);
+  };
+  CHECK(malformed(head + "property float x\n" + vertices + faces + body) ==
+        "(malformed ply: a 'property' line before any 'element' line)");
+  CHECK(malformed(head + vertices + "element face 1\nproperty list int int vertex_indices\nend_header\n"
+                  "0 0 0\n1 0 0\n0 1 0\n0 0 1\n2147483647 0 1 2\n")
+            .rfind("(malformed ply: element 'face' item 0 has a list of 2147483647 entries, more than the ", 0) == 0);
+  CHECK(malformed(head + vertices + "element face 1\nproperty list int int vertex_indices\nend_header\n"
+                  "0 0 0\n1 0 0\n0 1 0\n0 0 1\n") ==
+        "(malformed ply: the file ends or is malformed inside element 'face' (item 0))");
+  CHECK(malformed(head + "element vertex 1\nproperty int x\nproperty float y\nproperty float z\nend_header\n0 0 0\n") ==
+        "(malformed ply: element 'vertex': property 'x' must be float or double)");
+  CHECK(malformed(head + "element face 1000000000000\nend_header\n") ==
+        "(malformed ply: element 'face' announces 1000000000000 items, more than the 0 bytes after them)");
+  CHECK(malformed(head + vertices) == "(malformed ply: no 'end_header' line)");
 }
