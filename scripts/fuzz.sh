@@ -3,7 +3,9 @@
 # Fuzzes the kit's readers and parsers with libFuzzer (issue 18; tests/fuzz/README.md).
 #   scripts/fuzz.sh [--budget SECONDS] [--targets "xyz pts ..."] [--no-merge]
 # Configures and builds a clang tree with -DSLIVERKIT_FUZZ=ON ($SLIVERKIT_FUZZ_DIR, default
-# ../build-fuzz beside the checkout; the library with AddressSanitizer + UBSan, no recovery),
+# ../build-fuzz beside the checkout; the library with AddressSanitizer + UBSan, no recovery;
+# -O1 -g; assert() on, CGAL's assertions off as in a release build, so that what an assertion
+# would catch in CGAL's code is the undefined behaviour a release build runs into),
 # then, one target at a time, niced: runs it for the budget (default 600 s) from the committed
 # corpus (tests/fuzz/corpus/<t>/) and the seeds (tests/fuzz/make_seeds.py), -timeout=10 (a
 # hang over 10 s is a finding), -rss_limit_mb=2048, -malloc_limit_mb=512 (an allocation of
@@ -37,16 +39,18 @@ mkdir -p "$build" "$logs"
 max_len() {
   case "$1" in
     rational) echo 128 ;;
-    weights|xyz|pts) echo 4096 ;;
-    surface_*) echo 4096 ;;
-    sigma0_csv|paper_tables) echo 8192 ;;
-    *) echo 4096 ;;
+    weights|xyz|pts) echo 1024 ;;
+    surface_stl) echo 4096 ;;   # binary STL: 50 bytes a triangle
+    surface_*) echo 2048 ;;
+    sigma0_csv) echo 4096 ;;    # the header alone is 600 bytes, a row 300
+    paper_tables) echo 8192 ;;  # src/studies/tables_paper.json is 5.9 KB
+    *) echo 2048 ;;
   esac
 }
 
 if [ ! -f "$build/CMakeCache.txt" ]; then
   CC=clang CXX=clang++ cmake -S "$root" -B "$build" -DSLIVERKIT_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g" >"$logs/configure.log"
+    "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g -DCGAL_NDEBUG" >"$logs/configure.log"
 fi
 for t in $targets; do
   nice -n 5 cmake --build "$build" -j1 --target "fuzz_$t" >>"$logs/build.log" 2>&1 ||
@@ -92,6 +96,7 @@ for t in $targets; do
   if [ "$merge" = 1 ]; then
     mkdir -p "$work/merged"
     nice -n 5 "$build/tests/fuzz/fuzz_$t" -merge=1 -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=512 \
+      -artifact_prefix="$work/artifacts/merge-" \
       -max_len="$(max_len "$t")" "$work/merged" "$committed" "$seeds/$t" "$work/new" >"$logs/$t.merge.log" 2>&1 ||
       { echo "fuzz.sh: merging $t failed (see $logs/$t.merge.log)" >&2; exit 2; }
     find "$committed" -type f -delete

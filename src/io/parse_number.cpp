@@ -15,12 +15,7 @@ bool all_digits(const std::string& s) {
   return true;
 }
 
-/// `text` for an error message: quoted, at most 40 characters, control characters as '?'.
-std::string shown(const std::string& text) {
-  std::string s = "'";
-  for (char c : text.substr(0, 40)) s += (static_cast<unsigned char>(c) < 32 || c == 127) ? '?' : c;
-  return s + (text.size() > 40 ? "...'" : "'");
-}
+std::string shown(const std::string& text) { return quoted_text(text); }
 
 /// Rejects a value whose numerator or denominator (in lowest terms) has more than kMaxDigits digits.
 const mpq_class& bounded(const mpq_class& q, const std::string& whole) {
@@ -80,6 +75,12 @@ mpq_class parse_decimal(const std::string& text, const std::string& whole) {
 }
 
 }  // namespace
+
+std::string quoted_text(const std::string& text) {
+  std::string s = "'";
+  for (char c : text.substr(0, 40)) s += (static_cast<unsigned char>(c) < 32 || c == 127) ? '?' : c;
+  return s + (text.size() > 40 ? "...'" : "'");
+}
 
 mpq_class parse_rational(const std::string& text) {
   if (text.empty()) throw ParseError("empty number");

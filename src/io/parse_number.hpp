@@ -25,6 +25,10 @@ struct ParseError : std::runtime_error {
 inline constexpr long kMaxExponent = 10000;
 inline constexpr unsigned long kMaxDigits = 20000;
 
+/// `text` as an error message quotes it: in single quotes, at most 40 characters (then
+/// "..."), control characters shown as '?', so the message stays one line whatever the input.
+std::string quoted_text(const std::string& text);
+
 /// The exact rational written in `text`; throws ParseError naming the problem.
 mpq_class parse_rational(const std::string& text);
 

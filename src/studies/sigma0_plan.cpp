@@ -2,6 +2,7 @@
 #include "studies/sigma0_plan.hpp"
 
 #include "io/atomic_file.hpp"
+#include "io/parse_number.hpp"
 
 #include <cmath>
 #include <cstdlib>
@@ -27,7 +28,7 @@ std::vector<std::string> split(const std::string& s, char sep) {
 std::vector<std::string> parse_list(const std::string& text, const std::string& what) {
   auto items = split(text, ',');
   for (const auto& s : items)
-    if (s.empty()) throw io::InputError(what + ": empty item in the list '" + text + "'");
+    if (s.empty()) throw io::InputError(what + ": empty item in the list " + io::quoted_text(text));
   return items;
 }
 
@@ -35,7 +36,7 @@ double parse_double(const std::string& text, const std::string& what) {
   char* end = nullptr;
   const double v = std::strtod(text.c_str(), &end);
   if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v))
-    throw io::InputError(what + ": not a number: '" + text + "'");
+    throw io::InputError(what + ": not a number: " + io::quoted_text(text));
   return v;
 }
 

@@ -3,6 +3,7 @@
 
 #include "constants/parameters.hpp"
 #include "io/atomic_file.hpp"
+#include "io/parse_number.hpp"
 #include "studies/mesh_report.hpp"
 
 #include <algorithm>
@@ -300,17 +301,98 @@ bool TablesResult::all_ok() const {
   });
 }
 
+namespace {
+
+/// The shape render_tables reads the paper's tables in (it indexes them without checks): a
+/// schema violation is an InputError naming the table and the field, not undefined behaviour
+/// (fuzz_paper_tables: a table without rows.R made render_tables read past a std::map's end).
+class PaperSchema {
+ public:
+  explicit PaperSchema(std::string path) : path_(std::move(path)) {}
+
+  void check(const json& p) {
+    if (!p.is_object() || !p.contains("tables") || !p["tables"].is_array()) fail("no \"tables\" array");
+    for (size_t i = 0; i < p["tables"].size(); ++i) {
+      where_ = "table " + std::to_string(i + 1);
+      const json& t = p["tables"][i];
+      if (!t.is_object()) fail("not an object");
+      for (const char* key : {"table", "name", "title", "rows", "dist"})
+        if (!t.contains(key)) fail(std::string("no \"") + key + "\"");
+      if (!t["name"].is_string()) fail("\"name\" is not a string");
+      where_ += " (" + io::quoted_text(t["name"].get<std::string>()) + ")";
+      if (!t["title"].is_string()) fail("\"title\" is not a string");
+      if (!t["table"].is_number_integer() && !t["table"].is_string()) fail("\"table\" is neither a number nor a string");
+      rows(t["rows"]);
+      dist(t["dist"]);
+    }
+  }
+
+ private:
+  [[noreturn]] void fail(const std::string& what) const {
+    throw io::InputError(path_ + ": " + (where_.empty() ? "" : where_ + ": ") + what);
+  }
+
+  static bool count(const json& v) {
+    return v.is_null() || (v.is_number_integer() && v.get<long long>() >= 0 && v.get<long long>() < (1LL << 53));
+  }
+  static bool number_or_null(const json& v) { return v.is_null() || v.is_number(); }
+  static bool triple(const json& v) {
+    return v.is_null() || (v.is_array() && v.size() == 3 && std::all_of(v.begin(), v.end(), number_or_null));
+  }
+
+  void rows(const json& r) {
+    if (!r.is_object()) fail("\"rows\" is not an object");
+    for (const auto& [stage, row] : r.items()) {
+      const std::string at = "rows." + io::quoted_text(stage);
+      if (!row.is_object()) fail(at + " is not an object");
+      for (const char* key : {"vert", "tri", "tet", "time", "rl", "zeta"})
+        if (!row.contains(key)) fail(at + " has no \"" + key + "\"");
+      for (const char* key : {"vert", "tri", "tet"})
+        if (!count(row[key])) fail(at + "." + key + " is not null or a count (an integer in [0, 2^53))");
+      if (!row["time"].is_null() && !row["time"].is_string() && !row["time"].is_number())
+        fail(at + ".time is not null, a string or a number");
+      if (!triple(row["rl"])) fail(at + ".rl is not null or three numbers");
+      if (!triple(row["zeta"])) fail(at + ".zeta is not null or three numbers");
+    }
+    for (const char* stage : {"R", "X"}) {
+      if (!r.contains(stage)) fail(std::string("rows has no \"") + stage + "\" (the comparison needs R and X)");
+      if (!r[stage]["tet"].is_number()) fail(std::string("rows.") + stage + ".tet is not a number (the comparison needs it)");
+    }
+    if (!r["X"]["zeta"].is_array()) fail("rows.X.zeta is not three numbers (the comparison needs it)");
+  }
+
+  void dist(const json& d) {
+    if (d.is_null() || ((d.is_object() || d.is_array()) && d.empty())) return;  // no distributions
+    if (!d.is_object()) fail("\"dist\" is neither null nor an object");
+    for (const char* key : {"I, int", "I, bd", "R, int", "R, bd", "X, int", "X, bd", "X+, int", "X+, bd"}) {
+      if (!d.contains(key)) {
+        if (key[1] == '+') continue;  // X+ is ours, the paper has none
+        fail(std::string("dist has no \"") + key + "\"");
+      }
+      const json& v = d[key];
+      const auto bins = [](const json& b) { return b.is_array() && b.size() == 5 && std::all_of(b.begin(), b.end(), count) &&
+                                                   std::none_of(b.begin(), b.end(), [](const json& c) { return c.is_null(); }); };
+      if (!v.is_array() || v.size() != 2 || !bins(v[0]) || !bins(v[1]))
+        fail(std::string("dist.") + key + " is not two lists of five counts");
+    }
+  }
+
+  std::string path_, where_;
+};
+
+}  // namespace
+
 json read_paper_tables(const std::string& path) {
   json p;
   try {
     p = json::parse(read_text(path));
   } catch (const json::exception& e) {
-    throw io::InputError(path + ": " + e.what());
+    std::string what = e.what();  // one line: nlohmann escapes most control characters, not all
+    for (char& c : what)
+      if (static_cast<unsigned char>(c) < 32 || c == 127) c = '?';
+    throw io::InputError(path + ": " + what);
   }
-  if (!p.contains("tables") || !p["tables"].is_array()) throw io::InputError(path + ": no \"tables\" array");
-  for (const auto& t : p["tables"])
-    for (const char* key : {"table", "name", "title", "rows", "dist"})
-      if (!t.contains(key)) throw io::InputError(path + ": a table without \"" + key + "\"");
+  PaperSchema(path).check(p);
   return p;
 }
 

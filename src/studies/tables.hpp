@@ -50,7 +50,12 @@ struct TablesResult {
 };
 
 /// The paper's tables (tables_paper.json: {"tables": [{"table", "name", "title", "rows",
-/// "dist", "text"?}]}); a missing or malformed file throws io::InputError.
+/// "dist", "text"?}]}); a missing or malformed file throws io::InputError naming the file, the
+/// table and the field.  The shape is checked as render_tables reads it: "name" and "title"
+/// strings, "table" an integer or a string; "rows" an object of rows, each with "vert", "tri",
+/// "tet" (null or counts), "time" (null, a string or a number), "rl" and "zeta" (null or three
+/// numbers or nulls), rows R and X present with a numeric "tet" and X's "zeta" given; "dist"
+/// null, empty, or "I, int" ... "X, bd" (and optionally "X+, ...") each two lists of five counts.
 nlohmann::json read_paper_tables(const std::string& path);
 
 /// The names of the paper's data sets, in the paper's order.

@@ -33,7 +33,7 @@ WeightedPoint<Exact> parse_weighted_point(const std::string& text, const std::st
   }
   parts.push_back(cur);
   if (parts.size() != 3 && parts.size() != 4)
-    throw InputError(what + " '" + text + "' must be x,y,z or x,y,z,weight (got " +
+    throw InputError(what + " " + io::quoted_text(text) + " must be x,y,z or x,y,z,weight (got " +
                      std::to_string(parts.size()) + " numbers)");
   std::array<Exact, 4> v{0, 0, 0, 0};
   for (size_t i = 0; i < parts.size(); ++i) {

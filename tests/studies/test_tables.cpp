@@ -11,6 +11,8 @@
 
 #include <algorithm>
 #include <array>
+#include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -194,4 +196,44 @@ TEST_CASE("tables: no distributions in the paper, not run, failed, and the summa
 TEST_CASE("tables: the paper's tables file", "[studies][tables]") {
   CHECK(sliverkit::studies::paper_table_names(paper()) == std::vector<std::string>{"wheel", "toothA", "head", "hog"});
   CHECK_THROWS_AS(sliverkit::studies::read_paper_tables("/nonexistent/tables_paper.json"), sliverkit::io::InputError);
+}
+
+TEST_CASE("tables: read_paper_tables checks the shape render_tables reads", "[studies][tables]") {
+  const std::string path = (std::filesystem::temp_directory_path() / "sliverkit_test_paper.json").string();
+  const auto error_of = [&](const std::string& text) {
+    {
+      std::ofstream out(path, std::ios::binary);
+      out << text;
+    }
+    std::string msg;
+    try {
+      sliverkit::studies::read_paper_tables(path);
+    } catch (const sliverkit::io::InputError& e) {
+      msg = e.what();
+    }
+    std::filesystem::remove(path);
+    return msg.rfind(path + ": ", 0) == 0 ? msg.substr(path.size() + 2) : msg;
+  };
+  json p = paper();
+  p["tables"].erase(p["tables"].begin() + 2, p["tables"].end());  // wheel and toothA, with their rows
+  CHECK(error_of(p.dump()) == "");
+  CHECK(error_of(paper().dump()) == "table 3 ('head'): rows has no \"R\" (the comparison needs R and X)");
+  json q = p;
+  q["tables"][0]["rows"]["X"]["tet"] = "many";
+  CHECK(error_of(q.dump()) == "table 1 ('wheel'): rows.'X'.tet is not null or a count (an integer in [0, 2^53))");
+  q = p;
+  q["tables"][1]["rows"]["R"].erase("zeta");
+  CHECK(error_of(q.dump()) == "table 2 ('toothA'): rows.'R' has no \"zeta\"");
+  q = p;
+  q["tables"][0]["rows"]["I"]["zeta"] = {1.0, 2.0};
+  CHECK(error_of(q.dump()) == "table 1 ('wheel'): rows.'I'.zeta is not null or three numbers");
+  q = p;
+  q["tables"][0]["dist"]["X, bd"][1] = {1, 2, 3};
+  CHECK(error_of(q.dump()) == "table 1 ('wheel'): dist.X, bd is not two lists of five counts");
+  q = p;
+  q["tables"][0]["name"] = 7;
+  CHECK(error_of(q.dump()) == "table 1: \"name\" is not a string");
+  CHECK(error_of("{\"source\": 1}") == "no \"tables\" array");
+  CHECK(error_of("[1\x7f").find("parse error") != std::string::npos);
+  CHECK(error_of("[1\x7f").find('\x7f') == std::string::npos);
 }
