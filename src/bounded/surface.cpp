@@ -168,7 +168,9 @@ class OffReader {
     const long long nf = integer(counts[1], "face count");
     integer(counts[2], "edge count");
     // Each vertex and face is a line of its own: no more is reserved than the file has lines.
-    const long long lines_left = static_cast<long long>(std::count(text_.begin() + static_cast<long>(pos_), text_.end(), '\n')) + 1;
+    // (pos_ is one past the end when the counts' line ended the file without a '\n'.)
+    const auto from = text_.begin() + static_cast<long>(std::min(pos_, text_.size()));
+    const long long lines_left = static_cast<long long>(std::count(from, text_.end(), '\n')) + 1;
     points.reserve(static_cast<size_t>(std::min(nv, lines_left)));
     for (long long i = 0; i < nv; ++i) {
       if (!next_line()) fail(line_, "the file ends after " + std::to_string(i) + " of " + std::to_string(nv) + " vertices");

@@ -96,6 +96,7 @@ TEST_CASE("bounded: the kit's OFF reader accepts plain OFF and names the line of
   CHECK(off_error("OFF\n4 4\n") == "2: expected the counts 'V F E', found 2 fields");
   // A header announcing more than the file holds: an error, and no more reserved than the file has lines.
   CHECK(off_error("OFF\n1000000000 1000000000 0\n0 0 0\n") == "3: the file ends after 1 of 1000000000 vertices");
+  CHECK(off_error("OFF\n10000 0 0") == "2: the file ends after 0 of 10000 vertices");  // no '\n' after the counts
   CHECK(off_error("OFF\n-4 4 0\n") == "2: the vertex count is not a non-negative integer below 2^31: '-4'");
   CHECK(off_error("OFF\n4 4 0\n0 0 0\n1 0\n") == "4: vertex 1: expected 3 coordinates, found 2");
   CHECK(off_error("OFF\n4 4 0\n0 0 0\n1 0 nan\n") == "4: not a decimal number: 'nan'");
