@@ -20,6 +20,17 @@ endif()
 # Never -ffast-math.
 add_compile_options(-frounding-math -ffp-contract=off -Wall -Wextra)
 
+# The sanitized tree (issue 18): scripts/bootstrap.sh --sanitized configures a second build
+# directory with -DSLIVERKIT_SANITIZE=ON (AddressSanitizer + UndefinedBehaviorSanitizer, -O1 -g,
+# no recovery, so any finding ends the test with a non-zero exit); the main tree's ctest runs
+# its unit-test executables (tests/CMakeLists.txt, SLIVERKIT_SANITIZED_DIR).
+option(SLIVERKIT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(SLIVERKIT_SANITIZE)
+  set(sanitize_flags -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_compile_options(-O1 -g ${sanitize_flags})
+  add_link_options(${sanitize_flags})
+endif()
+
 find_package(CGAL REQUIRED)
 find_package(Boost REQUIRED)
 find_package(PkgConfig REQUIRED)

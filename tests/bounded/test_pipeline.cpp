@@ -176,7 +176,7 @@ TEST_CASE("bounded: I R and X equal CGAL's triangulations rebuilt from scratch a
 }
 
 TEST_CASE("bounded: boundary limits and the Weight Property hold exactly for every vertex (brute force)",
-          "[bounded]") {
+          "[bounded][heavy]") {
   const auto seed = testing::test_seed("bounded limits");
   const auto r = run(testing::torus(40, 16, seed), seed);
   REQUIRE(r.ok());
@@ -212,7 +212,7 @@ TEST_CASE("bounded: boundary limits and the Weight Property hold exactly for eve
   CHECK(r.limits.changed == pumped);
 }
 
-TEST_CASE("bounded: same input and seed give the same weights bit for bit and the same cells", "[bounded]") {
+TEST_CASE("bounded: same input and seed give the same weights bit for bit and the same cells", "[bounded][heavy]") {
   const auto seed = testing::test_seed("bounded determinism");
   const Surface s = testing::torus(40, 16, seed);
   const auto a = run(s, seed), b = run(s, seed);
@@ -227,7 +227,7 @@ TEST_CASE("bounded: same input and seed give the same weights bit for bit and th
 }
 
 TEST_CASE("bounded: shifted protecting spheres pass through their triangle, hold no vertex, and only raise inner-side limits",
-          "[bounded]") {
+          "[bounded][heavy]") {
   const auto seed = testing::test_seed("bounded shifted spheres");
   const auto r = run(testing::torus(40, 16, seed), seed);
   REQUIRE(r.ok());
@@ -266,7 +266,7 @@ TEST_CASE("bounded: shifted protecting spheres pass through their triangle, hold
   CHECK(raised > 0);
 }
 
-TEST_CASE("bounded: X+ (shifted spheres, beyond the paper) validates exactly and keeps its own limits", "[bounded]") {
+TEST_CASE("bounded: X+ (shifted spheres, beyond the paper) validates exactly and keeps its own limits", "[bounded][heavy]") {
   const auto seed = testing::test_seed("bounded X+");
   bounded::PipelineOptions o;
   o.seed = seed;

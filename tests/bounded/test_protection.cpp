@@ -234,7 +234,7 @@ TEST_CASE("bounded: BoxGrid returns a superset, with boxes far larger than the g
 }
 
 TEST_CASE("bounded: pencil protection: fewer splits than equator spheres, every protecting sphere empty, valid",
-          "[bounded]") {
+          "[bounded][heavy]") {
   // Issue 16: a triangle whose equator sphere holds a vertex may have another empty sphere
   // through it (centre moved along the normal); protection with pencil spheres splits only
   // triangles with none.  Checked by brute force over every vertex, exactly.  (It is no cure

@@ -148,7 +148,7 @@ TEST_CASE("tightness in closed form: Claims 3 and 5 (short seeded runs)", "[clai
   }
 }
 
-TEST_CASE("status words of a short seeded run of every claim", "[claims][status]") {
+TEST_CASE("status words of a short seeded run of every claim", "[claims][status][heavy]") {
   const auto seed = sliverkit::testing::test_seed("claims status");
   std::vector<Context> grid;
   for (const char* r : {"3/4", "1", "2"})

@@ -34,7 +34,7 @@ constexpr Point kPoints[] = {{"3/4", "1/10"}, {"2", "9/20"}};
 
 }  // namespace
 
-TEST_CASE("random-start search reaches the closed forms of Claims 3-5 to 1e-4", "[claims][closed_forms][search]") {
+TEST_CASE("random-start search reaches the closed forms of Claims 3-5 to 1e-4", "[claims][closed_forms][search][heavy]") {
   const auto seed = sliverkit::testing::test_seed("claims closed forms");
   int compared = 0;
   for (const Point& g : kPoints) {

@@ -231,7 +231,7 @@ std::pair<Exact, Exact> brute_two(const Vec3<Exact>& x, const PeriodicMesh& m) {
 
 TEST_CASE("Claim 6 off S: the two nearest points by the Delaunay walk equal brute force; edge midpoints and facet "
           "circumcentres give R/N(x), exact",
-          "[claims_triangulation][claim6]") {
+          "[claims_triangulation][claim6][heavy]") {
   const auto& s = tiny_study();
   const auto& m = s.delaunay;
   EdgeGraph g(m.points.size());
@@ -331,7 +331,7 @@ TEST_CASE("Claims 10, 11: G grows monotonically, degree matches brute force, bel
 }
 
 TEST_CASE("Claim 6 registry rows: N(x) and N(z) from the points a row carries equal brute force over S",
-          "[claims_triangulation][claim6][registry]") {
+          "[claims_triangulation][claim6][registry][heavy]") {
   const Context ctx = make_context(Exact(2), Exact(9, 20));
   const ClaimCheck* c = find_claim_check(6);
   REQUIRE(c != nullptr);
@@ -542,7 +542,7 @@ TEST_CASE("Claim 9 on one pair, exact: hypothesis met (conclusion held / violate
 }
 
 TEST_CASE("EMPIRICAL.md statuses on a real study: 9 not_exercised with no sentinel, 15 vacuous, 10-11 bound_only",
-          "[claims_triangulation][empirical][status]") {
+          "[claims_triangulation][empirical][status][heavy]") {
   const auto& s = tiny_study();
   EmpiricalOptions o;
   o.claim6_samples = 1;
@@ -599,7 +599,7 @@ std::vector<Exact> all_distances2(const PeriodicMesh& m, const Vec3<Exact>& z) {
 }  // namespace
 
 TEST_CASE("Claim 6: random points of Voronoi cells are in Vor(x), N(z) agrees with brute force, seeded",
-          "[claims_triangulation][claim6]") {
+          "[claims_triangulation][claim6][heavy]") {
   const auto& s = tiny_study();
   const auto& m = s.delaunay;
   const std::uint64_t seed = sliverkit::testing::test_seed("claim6 Voronoi samples", 11);
@@ -647,7 +647,7 @@ TEST_CASE("Claim 6: random points of Voronoi cells are in Vor(x), N(z) agrees wi
 }
 
 TEST_CASE("Claim 6: the Voronoi vertices and the vertices of Vor(S \\ x) inside Vor(x) bound N(z) over all of Vor(x)",
-          "[claims_triangulation][claim6]") {
+          "[claims_triangulation][claim6][heavy]") {
   const auto& s = tiny_study();
   const auto& m = s.delaunay;
   sliverkit::claims::EdgeGraph g(m.points.size());
