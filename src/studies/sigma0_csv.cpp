@@ -58,7 +58,10 @@ Csv parse_csv(const std::string& text, const std::string& name) {
   while (std::getline(in, line)) {
     ++lineno;
     if (line.empty()) continue;
-    if (line[0] == '#') {
+    // Comment lines come before the header (format_csv writes them there); after it every
+    // line is a row, so a row whose first cell starts with '#' reads back as the row it is
+    // (fuzz_sigma0_csv: such a row, written by format_csv, was read back as a comment).
+    if (line[0] == '#' && header.empty()) {
       if (line.rfind("# git_revision ", 0) == 0) c.git_revision = line.substr(15);
       if (line.rfind("# command ", 0) == 0) c.command = line.substr(10);
       if (line.rfind("# code_revision ", 0) == 0) c.code_revision = line.substr(16);

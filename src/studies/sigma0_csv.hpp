@@ -44,7 +44,9 @@ std::string sanitize(std::string s);
 /// The whole file: the comment lines, the header, the rows.
 std::string format_csv(const Csv& c);
 
-/// Parses a file's text (`name` in messages); io::InputError "<name>:<line>: ..." on a row
+/// Parses a file's text (`name` in messages): '#' comment lines before the header (the three
+/// above; others ignored), blank lines ignored, every other line after the header a row.
+/// io::InputError "<name>:<line>: ..." on a row
 /// whose field count is not the header's or a header lacking a key column, "<name>: no
 /// header line" on a file without one.
 Csv parse_csv(const std::string& text, const std::string& name);

@@ -51,6 +51,13 @@ TEST_CASE("sigma0 csv: rows round-trip byte for byte", "[sigma0]") {
   CHECK(back.rows[0].at("rho0_achieved").empty());  // a missing cell is empty, not dropped
   CHECK(num(back.rows[0], "seconds_run") == 0.125);
   CHECK(std::isnan(num(back.rows[0], "rho0_achieved")));
+  // A cell may start with '#': after the header that line is a row, not a comment, so what
+  // format_csv writes of any parsed file reads back the same (fuzz_sigma0_csv found a row lost).
+  c.rows[0]["rho0_target"] = "# command other";
+  const Csv hashed = parse_csv(format_csv(c), "x.csv");
+  REQUIRE(hashed.rows.size() == c.rows.size());
+  CHECK(hashed.rows[0].at("rho0_target") == "# command other");
+  CHECK(hashed.command == c.command);
 }
 
 TEST_CASE("sigma0 csv: a malformed file is one InputError naming the line", "[sigma0]") {
