@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <type_traits>
 
 namespace sliverkit::exudation {
 
@@ -38,8 +39,10 @@ Criterion parse_criterion(const std::string& s) { return geometry::parse_name(kC
 
 const char* to_string(Criterion c) { return geometry::name_of(kCriterionNames, c); }
 
+namespace {
+
 template <class FT>
-FT criterion_score(const std::array<Vec3<FT>, 4>& v, Criterion criterion, bool* flat) {
+FT raw_criterion_score(const std::array<Vec3<FT>, 4>& v, Criterion criterion, bool* flat) {
   const FT d = geometry::det3(v[1] - v[0], v[2] - v[0], v[3] - v[0]);
   if (sign_of(d) != Sign::positive) {
     *flat = true;
@@ -61,6 +64,24 @@ FT criterion_score(const std::array<Vec3<FT>, 4>& v, Criterion criterion, bool* 
   if (criterion == Criterion::zeta)
     return FT(-q->min_dihedral(geometry::DihedralConvention::true_angle).cos2_signed());
   return q->min_dihedral(geometry::DihedralConvention::folded).sin2;
+}
+
+}  // namespace
+
+template <class FT>
+FT criterion_score(const std::array<Vec3<FT>, 4>& v, Criterion criterion, bool* flat) {
+  const FT s = raw_criterion_score(v, criterion, flat);
+  // In double, a cell of positive orientation can still have no quality: with edges of an
+  // ulp or so, V^2 and L^6 both underflow and sigma^2 is 0/0 (issue 18's ulp pairs).  NaN
+  // would break the sweep's ordered sets (it equals nothing: the multiset could not find the
+  // score it erases, and --check none freed memory it never held), so it scores as flat.
+  if constexpr (std::is_same_v<FT, double>) {
+    if (std::isnan(s)) {
+      *flat = true;
+      return FT(-2);
+    }
+  }
+  return s;
 }
 template double criterion_score(const std::array<Vec3<double>, 4>&, Criterion, bool*);
 template Exact criterion_score(const std::array<Vec3<Exact>, 4>&, Criterion, bool*);

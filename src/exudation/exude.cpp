@@ -6,6 +6,7 @@
 #include "geometry/enum_names.hpp"
 #include "geometry/number.hpp"
 #include "geometry/tetra_quality.hpp"
+#include "io/atomic_file.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -227,15 +228,30 @@ ExudeResult exude(Mesh& mesh, const std::vector<Exact>& nn2, const ExudeOptions&
   const auto log = [&](int p, const char* kind, const std::string& detail) { log_mismatch(r, mesh, p, kind, detail); };
   // The pumping decision for vertex p from its current weight (every floating-point decision
   // cross-checked in --check cross); nothing is applied yet.
+  // With --check none, double alone decides which cells a pump absorbs; a wrong decision can
+  // leave a region that is not p's star, and the mesh's own consistency checks then stop the
+  // run: said so, as a result of trusting double, not as an internal error.
+  const auto trusting_double = [&](int p, const auto& step) {
+    if (o.check != Check::none) return step();
+    try {
+      return step();
+    } catch (const std::logic_error& e) {
+      throw io::InputError("--check none: the double-precision pumping decisions left the triangulation "
+                               "inconsistent at vertex " + std::to_string(p) + " (" + e.what() +
+                               "); --check cross or exact decide exactly");
+    }
+  };
   const auto decide = [&](int p, const std::vector<int>* watched) -> Decision {
     const Exact limit = weight_limit(p, w0, nn2, o);
-    return o.check == Check::none ? fast_decision(mesh, p, limit, o, watched, r)
-                                  : certified_decision(mesh, p, limit, o, watched, r);
+    return o.check == Check::none
+               ? trusting_double(p, [&] { return fast_decision(mesh, p, limit, o, watched, r); })
+               : certified_decision(mesh, p, limit, o, watched, r);
   };
   // Applies a decision; returns the new star's cells if the weight changed, nothing otherwise.
   const auto apply = [&](int p, const Decision& d) -> std::vector<int> {
     std::vector<int> new_cells;
-    if (d.steps > 0 || d.weight != d.current) new_cells = apply_pump(mesh, p, d.absorbed, d.weight);
+    if (d.steps > 0 || d.weight != d.current)
+      new_cells = trusting_double(p, [&] { return apply_pump(mesh, p, d.absorbed, d.weight); });
     ++r.pumped;
     if (d.weight == d.current) return {};
     ++r.changed;

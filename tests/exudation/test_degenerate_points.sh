@@ -41,6 +41,17 @@ for set in cubic fcc bcc ulp_pairs ulp_faces binades; do
   # Exact decisions are the truth: both modes end with the same weights.
   check "$set: --check cross and --check exact give the same weights" cmp -s "$tmp/$set.cross.w" "$tmp/$set.exact.w"
 done
+# Double trusted (--check none) on the ulp pairs: wrong double decisions may break the
+# triangulation, but the run must end with a result or a one-line error (exit 2), never a crash
+# (a NaN score once corrupted the sweep's multiset: 'free of a non-malloc'ed address', exit 139)
+# nor an 'internal error' (exit 3).
+for crit in sigma zeta sine; do
+  "$sk" exude --points "$tmp/ulp_pairs.xyz" --check none --criterion "$crit" --order input --quiet --json \
+    >"$tmp/none.json" 2>"$tmp/err"
+  rc=$?
+  check "ulp pairs, --check none --criterion $crit: exit 0 or 2 with one line (exit $rc: $(head -c 160 "$tmp/err"))" \
+    test \( "$rc" -eq 0 -o \( "$rc" -eq 2 -a "$(wc -l <"$tmp/err")" -eq 1 \) \)
+done
 check "ulp pairs: double proposals were wrong and counted (${mismatches:-none} mismatches)" test "${mismatches:-0}" -gt 0
 
 exit $fail
