@@ -38,24 +38,27 @@ def plan(seed, quick):
     runs = []
     combos = list(itertools.product(["uniform", "jittered", "bcc"], CRITERIA, ORDERS))
     sizes = [300] if quick else [1000, 1500]
+    # The random sets: every generator, criterion and order at each size; the double-trusted
+    # twin (--check none) at the first size only (the cross runs count, pump by pump, what
+    # double would change everywhere).
     for j, n in enumerate(sizes):
         for i, (gen, crit, order) in enumerate(combos):
             s = seed + 100 * j + i
             runs.append(("periodic random", f"{gen} n={n} seed={s}", "periodic",
-                         ["--n", str(n), "--generator", gen, "--seed", str(s), "--criterion", crit, "--order", order]))
-    for name in ["cubic", "fcc", "bcc", "ulp_pairs", "ulp_faces", "binades"]:
-        for i, (crit, order) in enumerate(itertools.product(CRITERIA, ORDERS)):
-            if quick and i % 3:
-                continue
+                         ["--n", str(n), "--generator", gen, "--seed", str(s), "--criterion", crit, "--order", order],
+                         j == 0))
+    # The degenerate sets and the surfaces: every criterion, the orders in turn.
+    turn = lambda i: ORDERS[i % len(ORDERS)]
+    for k, name in enumerate(["cubic", "fcc", "bcc", "ulp_pairs", "ulp_faces", "binades"]):
+        for i, crit in enumerate(CRITERIA):
             runs.append(("periodic degenerate", name, "periodic",
                          ["--points", f"@degenerate/{name}.xyz", "--seed", str(seed + i), "--criterion", crit,
-                          "--order", order]))
-    for name in SURFACES[:3] if quick else SURFACES:
-        for i, (crit, order) in enumerate(itertools.product(CRITERIA, ORDERS)):
-            if quick and i % 3:
-                continue
+                          "--order", turn(i + k)], True))
+    for k, name in enumerate(SURFACES[:3] if quick else SURFACES):
+        for i, crit in enumerate(CRITERIA):
             runs.append(("bounded", name, "bounded",
-                         [f"@datasets/{name}.off", "--seed", str(seed + i), "--criterion", crit, "--order", order]))
+                         [f"@datasets/{name}.off", "--seed", str(seed + i), "--criterion", crit, "--order",
+                          turn(i + k)], True))
     return runs
 
 
@@ -97,7 +100,7 @@ def cells(path, by_ref):
 
 def one(a, index, run, check):
     """Runs one input under one check mode; returns the facts of the run."""
-    group, name, kind, args = run
+    group, name, kind, args, _ = run
     d = os.path.join(a.work, "runs", f"{index:04d}-{check}")
     os.makedirs(d, exist_ok=True)
     if kind == "periodic":
@@ -133,13 +136,15 @@ def one(a, index, run, check):
 
 def pair(a, index, run):
     cross = one(a, index, run, "cross")
+    if not run[4]:
+        return index, cross, None, None
     none = one(a, index, run, "none")
     wc, wn = read_weights(cross["weights"]), read_weights(none["weights"])
     # What trusting double changes: the final triangulation (cells compared as vertex
     # quadruples) and the weights (bit for bit; they differ in low bits whenever a double
     # interval's ends do, even with the same cells absorbed).
     changed = None
-    if wc is not None and wn is not None and len(wc) == len(wn):
+    if none["rc"] == 0 and wc is not None and wn is not None and len(wc) == len(wn):
         cc, cn = cells(cross["mesh"], cross["by_ref"]), cells(none["mesh"], none["by_ref"])
         changed = {"weights": sum(1 for x, y in zip(wc, wn) if x != y), "cells": cc != cn}
     return index, cross, none, changed
@@ -188,13 +193,15 @@ def main():
         w.writerow([i, run[0], run[1], " ".join(run[3]), cross["vertices"], total, mism] +
                    [c.get(m, 0) for _, m, _ in KINDS] +
                    [c.get("pumps_compared", 0), c.get("pumps_changed_had_double_been_trusted", 0),
-                    int(cross["valid"]), cross["error"], none["rc"], int(none["valid"]), none["error"],
-                    "" if changed is None else int(changed["cells"]), "" if changed is None else changed["weights"],
-                    "%.2f" % cross["seconds"], "%.2f" % none["seconds"]])
+                    int(cross["valid"]), cross["error"]] +
+                   (["", "", "", "", "", "", ""] if none is None else
+                    [none["rc"], int(none["valid"]), none["error"],
+                     "" if changed is None else int(changed["cells"]), "" if changed is None else changed["weights"],
+                     "%.2f" % cross["seconds"], "%.2f" % none["seconds"]]))
         g = groups.setdefault(run[0], {"runs": 0, "vertices": 0, "invalid": 0, "failed": 0, "kinds": {},
                                        "none_failed": 0, "none_invalid": 0, "changed_runs": 0, "changed_weights": 0,
                                        "incomparable": 0, "seconds": 0.0, "mismatch_runs": 0, "pumps": 0,
-                                       "pumps_changed": 0, "weights_runs": 0})
+                                       "pumps_changed": 0, "weights_runs": 0, "twins": 0})
         g["runs"] += 1
         g["vertices"] += cross["vertices"]
         g["failed"] += cross["rc"] != 0
@@ -206,6 +213,11 @@ def main():
             kk[1] += c.get(m, 0)
         g["pumps"] += c.get("pumps_compared", 0)
         g["pumps_changed"] += c.get("pumps_changed_had_double_been_trusted", 0)
+        g["seconds"] += cross["seconds"]
+        if none is None:
+            continue
+        g["twins"] += 1
+        g["seconds"] += none["seconds"]
         g["none_failed"] += none["rc"] != 0
         g["none_invalid"] += none["rc"] == 0 and not none["valid"]
         if changed is None:
@@ -214,7 +226,6 @@ def main():
             g["changed_runs"] += changed["cells"]
             g["weights_runs"] += changed["weights"] > 0
             g["changed_weights"] += changed["weights"]
-        g["seconds"] += cross["seconds"] + none["seconds"]
     tmp = a.runs + ".tmp"
     with open(tmp, "w") as f:
         f.write(buf.getvalue())
@@ -223,7 +234,7 @@ def main():
     # Summary.
     allg = {"runs": 0, "vertices": 0, "invalid": 0, "failed": 0, "kinds": {}, "none_failed": 0, "none_invalid": 0,
             "changed_runs": 0, "changed_weights": 0, "incomparable": 0, "seconds": 0.0, "mismatch_runs": 0, "pumps": 0,
-            "pumps_changed": 0, "weights_runs": 0}
+            "pumps_changed": 0, "weights_runs": 0, "twins": 0}
     for g in groups.values():
         for k, v in g.items():
             if k == "kinds":
@@ -240,8 +251,8 @@ def main():
     P("# Soak: cross-checked pumping decisions at scale (issue 18, deliverable 4)")
     P()
     P(a.header)
-    P(f"Seed {a.seed}; {len(runs)} inputs, each run with `--check cross` and again with `--check none`; "
-      f"{a.jobs} job(s); {wall:.0f} s wall.")
+    P(f"Seed {a.seed}; {len(runs)} inputs, each run with `--check cross`, {allg['twins']} of them again with "
+      f"`--check none` (double trusted); {a.jobs} job(s); {wall:.0f} s wall.")
     P()
     P(f"- **{dec(allg):,} decisions cross-checked** (double against exact), **{mis(allg):,} mismatches** "
       f"(the exact answer used), in {allg['mismatch_runs']} of {allg['runs']} runs.")
@@ -249,9 +260,10 @@ def main():
       f"({allg['failed']} ended with an error).")
     P(f"- Had double been trusted, pump by pump: {allg['pumps_changed']:,} of {allg['pumps']:,} pumps would have "
       f"ended otherwise (other cells absorbed, or a weight outside the exact interval or above the limit).")
-    P(f"- Had double been trusted, run by run (`--check none`, double alone): {allg['changed_runs']} runs end with "
+    P(f"- Had double been trusted, run by run (`--check none`, double alone, {allg['twins']} runs): "
+      f"{allg['changed_runs']} runs end with "
       f"another triangulation; {allg['none_failed']} stop with an error; {allg['none_invalid']} finish but fail "
-      f"the exact validation; {allg['incomparable']} cannot be compared (no result written).  The weights differ "
+      f"the exact validation; the other {allg['twins'] - allg['none_failed'] - allg['none_invalid']} finish and validate.  The weights differ "
       f"in low bits in {allg['weights_runs']} runs ({allg['changed_weights']:,} weights in all) even where the "
       f"cells are the same: double's interval ends differ from the exact ones.")
     P()
@@ -261,7 +273,7 @@ def main():
     for name, g in list(groups.items()) + [("**all**", allg)]:
         P(f"| {name} | {g['runs']} | {g['vertices']:,} | {dec(g):,} | {mis(g):,} | {g['mismatch_runs']} | "
           f"{g['invalid']} | {g['pumps_changed']:,} of {g['pumps']:,} | {g['changed_runs']} / {g['none_failed']} / "
-          f"{g['none_invalid']} | {g['seconds']:.0f} |")
+          f"{g['none_invalid']} of {g['twins']} | {g['seconds']:.0f} |")
     P()
     P("Decisions and mismatches by kind (all groups):")
     P()
@@ -274,7 +286,7 @@ def main():
     errors = {}
     for run, (cross, none, changed) in zip(runs, results):
         for mode, f in (("cross", cross), ("none", none)):
-            if f["rc"] != 0:
+            if f is not None and f["rc"] != 0:
                 errors.setdefault((mode, f["error"]), []).append(run[1])
     if errors:
         P("Runs that ended with an error (mode, last line of stderr, inputs):")
