@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
-# Crash-safe outputs (issue 18, deliverable 5, the SIGKILL part): `sliverkit exude --weights
+# Crash-safe outputs (issue 18, deliverable 5): `sliverkit exude --weights
 # --mesh` and `sliverkit mesh --out` are killed with SIGKILL at moments spread uniformly over an
 # uninterrupted run's duration (seeded: SLIVERKIT_SEED).  After every kill, each file under an
 # output's own name must be the uninterrupted run's (the outputs are deterministic and written to
 # NAME.tmp, then renamed): the same bytes, or for the JSON/CSV reports, which carry run times,
 # the same values but the times (table.md too).  Never a partial or corrupt file under the output name.  A NAME.tmp left behind shows the kill landed during a write; such kills are
-# counted, as are kills after the run had finished.  Usage: test_kill_outputs.sh /path/to/sliverkit
+# counted, as are kills after the run had finished.  Then `sliverkit sigma0` is killed the same way
+# and resumed (below).  Usage: test_kill_outputs.sh /path/to/sliverkit
 source "$(dirname "$0")/../support/cli_lib.sh" "$1"
 
 seed=${SLIVERKIT_SEED:-20261218}
@@ -150,5 +151,86 @@ for cmd in exude mesh; do
   check "$cmd: after every kill, each file under an output name is the uninterrupted run's" test "$bad" -eq 0
 done
 echo "  kills that landed during a write, in all: $total_during_write"
+
+# sigma0: a small sweep (8 runs, each a forked child) killed with SIGKILL at `kills / 4` seeded
+# moments; after each kill, `--resume` in the same directory must complete the sweep with the
+# uninterrupted sweep's sigma0.csv and summary.json (their run times aside), and a sigma0.csv
+# left by the kill must already hold only rows of the uninterrupted sweep (none corrupt).
+sweep=(sigma0 --rho0 2 --omega0 0.45 --n 80 --order random,worst-first --criterion sigma --seeds 4 --quiet)
+t0=$(now_ms)
+"$sk" "${sweep[@]}" --out "$tmp/s_ref" >/dev/null 2>&1
+rc=$?
+duration=$(( $(now_ms) - t0 ))
+check "sigma0: the uninterrupted sweep succeeds (${duration} ms)" test "$rc" -eq 0
+# rows_of_ref CSV: every data row of CSV (times aside) is a row of the uninterrupted sweep's.
+rows_of_ref() {
+  python3 - "$1" "$tmp/s_ref/sigma0.csv" <<'PYROWS'
+import csv, sys
+def rows(path):
+    lines = [l for l in open(path).read().split("\n") if l and not l.startswith("#")]
+    r = list(csv.reader(lines))
+    timed = {i for i, h in enumerate(r[0]) if "second" in h}
+    return r[0], [tuple(v for i, v in enumerate(x) if i not in timed) for x in r[1:]]
+try:
+    ha, ra = rows(sys.argv[1])
+    hb, rb = rows(sys.argv[2])
+    ok = ha == hb and all(x in rb for x in ra)
+except Exception:
+    ok = False
+sys.exit(0 if ok else 1)
+PYROWS
+}
+# same_sweep_output A B DIR_A DIR_B: the sweep's file A equals B but the run times and the
+# output directory each names (the CSV's "# command" line and the summary carry --out).
+same_sweep_output() {
+  python3 - "$@" <<'PYSWEEP'
+import json, sys
+a, b, da, db = sys.argv[1:5]
+def untimed(x):
+    if isinstance(x, dict):
+        return {k: untimed(v) for k, v in x.items() if "second" not in k}
+    if isinstance(x, list):
+        return [untimed(v) for v in x]
+    return x
+def load(path, d):
+    text = open(path).read().replace(d, "OUT")
+    if path.endswith(".json"):
+        return untimed(json.loads(text))
+    lines = text.split("\n")
+    header = next(l for l in lines if l and not l.startswith("#")).split(",")
+    timed = {i for i, h in enumerate(header) if "second" in h}
+    return [l if l.startswith("#") else [v for i, v in enumerate(l.split(",")) if i not in timed] for l in lines]
+try:
+    ok = load(a, da) == load(b, db)
+except Exception:
+    ok = False
+sys.exit(0 if ok else 1)
+PYSWEEP
+}
+bad=0 resumed_partial=0 i=0
+for f in $(echo "$fractions" | head -n $(( (kills + 3) / 4 ))); do
+  i=$((i + 1))
+  d="$tmp/s_kill_$i"
+  delay=$(awk -v f="$f" -v t="$duration" 'BEGIN { printf "%.3f", f * t / 1000 }')
+  "$sk" "${sweep[@]}" --out "$d" >/dev/null 2>&1 &
+  pid=$!
+  sleep "$delay"
+  kill -KILL "$pid" 2>/dev/null
+  wait "$pid" 2>/dev/null
+  if [ -e "$d/sigma0.csv" ]; then
+    resumed_partial=$((resumed_partial + 1))
+    if ! rows_of_ref "$d/sigma0.csv"; then echo "  sigma0 kill $i after ${delay} s: sigma0.csv holds a row not of the sweep"; bad=$((bad + 1)); fi
+  fi
+  "$sk" "${sweep[@]}" --out "$d" --resume >/dev/null 2>&1
+  rc=$?
+  for o in sigma0.csv summary.json; do
+    if [ "$rc" -ne 0 ] || ! same_sweep_output "$d/$o" "$tmp/s_ref/$o" "$d" "$tmp/s_ref"; then
+      echo "  sigma0 kill $i after ${delay} s, then --resume (exit $rc): $o is not the uninterrupted sweep's"
+      bad=$((bad + 1))
+    fi
+  done
+done
+echo "  sigma0: $i kills over ${duration} ms, $resumed_partial left a sigma0.csv that --resume continued"
+check "sigma0: after every kill, --resume completes the sweep with the uninterrupted sweep's CSV and summary" test "$bad" -eq 0
 
 exit $fail
