@@ -47,30 +47,36 @@ check "a surface for the mesh runs" test -s "$tmp/ball.off"
 
 now_ms() { echo $(( $(date +%s%N) / 1000000 )); }
 
-# same_output A B: B is the uninterrupted run's file A: the same bytes; for the reports, which
-# carry run times, the same JSON with every "seconds..." value dropped, a CSV with the same rows
-# and fields except the "seconds" columns, a Markdown table the same but its "N.N s" times.
+# same_output A B [DIR_A DIR_B]: B is the uninterrupted run's file A: the same bytes; for the
+# reports, which carry run times (and, given the directories, name them: sigma0's --out), the
+# same JSON with every "seconds..." value dropped, a CSV with the same comment lines and rows
+# but the "seconds" columns, a Markdown table the same but its "N.N s" times.
 same_output() {
   case $1 in
     *.json | *.csv)
-      python3 - "$1" "$2" <<'PYCMP'
+      python3 - "$@" <<'PYCMP'
 import csv, json, sys
 a, b = sys.argv[1], sys.argv[2]
+dirs = sys.argv[3:5]  # optional: the directories A and B lie in, each written as OUT (--out in a report)
 def untimed(x):
     if isinstance(x, dict):
         return {k: untimed(v) for k, v in x.items() if "second" not in k}
     if isinstance(x, list):
         return [untimed(v) for v in x]
     return x
+def load(path, d):
+    text = open(path).read()
+    if d:
+        text = text.replace(d, "OUT")
+    if path.endswith(".json"):
+        return untimed(json.loads(text))
+    lines = text.split("\n")
+    comments = [l for l in lines if l.startswith("#")]  # sigma0.csv's provenance lines
+    rows = list(csv.reader([l for l in lines if l and not l.startswith("#")]))
+    timed = {i for i, h in enumerate(rows[0] if rows else []) if "second" in h}
+    return comments, [[v for i, v in enumerate(r) if i not in timed] for r in rows]
 try:
-    if a.endswith(".json"):
-        same = untimed(json.load(open(a))) == untimed(json.load(open(b)))
-    else:
-        ra, rb = list(csv.reader(open(a))), list(csv.reader(open(b)))
-        header = ra[0] if ra else []
-        timed = {i for i, h in enumerate(header) if "second" in h}
-        strip = lambda rows: [[v for i, v in enumerate(r) if i not in timed] for r in rows]
-        same = len(ra) == len(rb) and ra[:1] == rb[:1] and strip(ra) == strip(rb)
+    same = load(a, dirs[0] if dirs else None) == load(b, dirs[1] if dirs else None)
 except Exception:
     same = False
 sys.exit(0 if same else 1)
@@ -180,33 +186,6 @@ except Exception:
 sys.exit(0 if ok else 1)
 PYROWS
 }
-# same_sweep_output A B DIR_A DIR_B: the sweep's file A equals B but the run times and the
-# output directory each names (the CSV's "# command" line and the summary carry --out).
-same_sweep_output() {
-  python3 - "$@" <<'PYSWEEP'
-import json, sys
-a, b, da, db = sys.argv[1:5]
-def untimed(x):
-    if isinstance(x, dict):
-        return {k: untimed(v) for k, v in x.items() if "second" not in k}
-    if isinstance(x, list):
-        return [untimed(v) for v in x]
-    return x
-def load(path, d):
-    text = open(path).read().replace(d, "OUT")
-    if path.endswith(".json"):
-        return untimed(json.loads(text))
-    lines = text.split("\n")
-    header = next(l for l in lines if l and not l.startswith("#")).split(",")
-    timed = {i for i, h in enumerate(header) if "second" in h}
-    return [l if l.startswith("#") else [v for i, v in enumerate(l.split(",")) if i not in timed] for l in lines]
-try:
-    ok = load(a, da) == load(b, db)
-except Exception:
-    ok = False
-sys.exit(0 if ok else 1)
-PYSWEEP
-}
 bad=0 resumed_partial=0 i=0
 for f in $(echo "$fractions" | head -n $(( (kills + 3) / 4 ))); do
   i=$((i + 1))
@@ -224,7 +203,7 @@ for f in $(echo "$fractions" | head -n $(( (kills + 3) / 4 ))); do
   "$sk" "${sweep[@]}" --out "$d" --resume >/dev/null 2>&1
   rc=$?
   for o in sigma0.csv summary.json; do
-    if [ "$rc" -ne 0 ] || ! same_sweep_output "$d/$o" "$tmp/s_ref/$o" "$d" "$tmp/s_ref"; then
+    if [ "$rc" -ne 0 ] || ! same_output "$d/$o" "$tmp/s_ref/$o" "$d" "$tmp/s_ref"; then
       echo "  sigma0 kill $i after ${delay} s, then --resume (exit $rc): $o is not the uninterrupted sweep's"
       bad=$((bad + 1))
     fi
