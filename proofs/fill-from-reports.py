@@ -67,7 +67,7 @@ def render(report, kind, pattern):
             if not hit:
                 continue
             title = heading + (f" — {sub}" if sub else "")
-            parts.append(f"*{title}*\n\n" + "\n".join(header + hit))
+            parts.append((f"*{title}*\n\n" if title else "") + "\n".join(header + hit))  # a table under no heading: none
         what = f'the rows matching `{pattern}`'
     else:
         for heading, sub, header, rows in tables(text):
