@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
 # Fuzzes the kit's readers and parsers with libFuzzer (issue 18; tests/fuzz/README.md).
-#   scripts/fuzz.sh [--budget SECONDS] [--targets "xyz pts ..."] [--no-merge]
+#   scripts/fuzz.sh [--budget SECONDS] [--targets "xyz pts ..."] [--no-merge | --merge-only]
 # Configures and builds a clang tree with -DSLIVERKIT_FUZZ=ON ($SLIVERKIT_FUZZ_DIR, default
 # ../build-fuzz beside the checkout; the library with AddressSanitizer + UBSan, no recovery;
 # -O1 -g; assert() on, CGAL's assertions off as in a release build, so that what an assertion
@@ -9,9 +9,10 @@
 # then, one target at a time, niced: runs it for the budget (default 600 s) from the committed
 # corpus (tests/fuzz/corpus/<t>/) and the seeds (tests/fuzz/make_seeds.py), -timeout=10 (a
 # hang over 10 s is a finding), -rss_limit_mb=2048, -malloc_limit_mb=512 (an allocation of
-# 512 MB for an input of a few KB is a finding), -max_len per format; merges (-merge=1 into a
-# fresh directory) the committed corpus, the seeds and the new inputs, and makes the result
-# the committed corpus (only inputs that add coverage); copies every crasher (crash-,
+# 512 MB for an input of a few KB is a finding), -max_len per format; merges the committed
+# corpus, the seeds and the new inputs into a fresh directory (-set_cover_merge=1
+# -use_counters=0: the fewest inputs covering every edge the whole set covers) and makes the
+# result the committed corpus; --merge-only does only that, without fuzzing; copies every crasher (crash-,
 # timeout-, oom-, leak-) to tests/fuzz/crashers/<t>/, which the normal build's
 # "fuzz: <t> corpus replay" tests replay.  Prints per target: executions, corpus size,
 # crashers; appends the same to $LOG_DIR/summary.tsv.  Logs: $SLIVERKIT_FUZZ_LOGS (default
@@ -27,7 +28,8 @@ while [ $# -gt 0 ]; do
     --budget) budget=$2; shift 2 ;;
     --targets) targets=$2; shift 2 ;;
     --no-merge) merge=0; shift ;;
-    -h|--help) sed -n '3,18p' "$0"; exit 0 ;;
+    --merge-only) budget=0; shift ;;
+    -h|--help) sed -n '3,19p' "$0"; exit 0 ;;
     *) echo "fuzz.sh: unknown argument '$1'" >&2; exit 2 ;;
   esac
 done
@@ -76,12 +78,17 @@ for t in $targets; do
   mkdir -p "$work/new" "$work/artifacts" "$committed"
   log="$logs/$t.log"
   start=$(date +%s)
-  set +e
-  nice -n 5 "$build/tests/fuzz/fuzz_$t" -max_total_time="$budget" -timeout=10 -rss_limit_mb=2048 \
-    -malloc_limit_mb=512 -max_len="$(max_len "$t")" -print_final_stats=1 -artifact_prefix="$work/artifacts/" \
-    "$work/new" "$committed" "$seeds/$t" >"$log" 2>&1
-  rc=$?
-  set -e
+  rc=0
+  if [ "$budget" != 0 ]; then
+    set +e
+    nice -n 5 "$build/tests/fuzz/fuzz_$t" -max_total_time="$budget" -timeout=10 -rss_limit_mb=2048 \
+      -malloc_limit_mb=512 -max_len="$(max_len "$t")" -print_final_stats=1 -artifact_prefix="$work/artifacts/" \
+      "$work/new" "$committed" "$seeds/$t" >"$log" 2>&1
+    rc=$?
+    set -e
+  else
+    : >"$log"
+  fi
   seconds=$(( $(date +%s) - start ))
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
   execs=${execs:-0}
@@ -95,7 +102,7 @@ for t in $targets; do
   [ "$new_crashers" -eq 0 ] || found=1
   if [ "$merge" = 1 ]; then
     mkdir -p "$work/merged"
-    nice -n 5 "$build/tests/fuzz/fuzz_$t" -merge=1 -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=512 \
+    nice -n 5 "$build/tests/fuzz/fuzz_$t" -set_cover_merge=1 -use_counters=0 -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=512 \
       -artifact_prefix="$work/artifacts/merge-" \
       -max_len="$(max_len "$t")" "$work/merged" "$committed" "$seeds/$t" "$work/new" >"$logs/$t.merge.log" 2>&1 ||
       { echo "fuzz.sh: merging $t failed (see $logs/$t.merge.log)" >&2; exit 2; }
@@ -107,7 +114,8 @@ for t in $targets; do
   rate=$(( execs / (seconds > 0 ? seconds : 1) ))
   printf '%-13s %6ss %11s %8s %8s %9s %9s%s\n' "$t" "$budget" "$execs" "$rate" "$files" "$kb" "$new_crashers" \
     "$([ $rc -eq 0 ] || echo "  (stopped after ${seconds} s, exit $rc: $log)")"
-  printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$(date -u +%FT%TZ)" "$revision" "$t" "$budget" "$seconds" \
-    "$execs" "$files" "$kb" "$new_crashers" "$rc" >>"$logs/summary.tsv"
+  [ "$budget" = 0 ] ||  # a --merge-only pass is no fuzzing run
+    printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$(date -u +%FT%TZ)" "$revision" "$t" "$budget" "$seconds" \
+      "$execs" "$files" "$kb" "$new_crashers" "$rc" >>"$logs/summary.tsv"
 done
 exit $found

@@ -387,9 +387,12 @@ json read_paper_tables(const std::string& path) {
   try {
     p = json::parse(read_text(path));
   } catch (const json::exception& e) {
-    std::string what = e.what();  // one line: nlohmann escapes most control characters, not all
+    // One readable line: nlohmann escapes most control characters (not all) and quotes the
+    // whole last token read ("last read: '0<U+0009><U+0009>...", 2 KB of it; fuzz_paper_tables).
+    std::string what = e.what();
     for (char& c : what)
       if (static_cast<unsigned char>(c) < 32 || c == 127) c = '?';
+    if (what.size() > 240) what = what.substr(0, 240) + "...";
     throw io::InputError(path + ": " + what);
   }
   PaperSchema(path).check(p);

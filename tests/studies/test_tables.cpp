@@ -236,4 +236,8 @@ TEST_CASE("tables: read_paper_tables checks the shape render_tables reads", "[st
   CHECK(error_of("{\"source\": 1}") == "no \"tables\" array");
   CHECK(error_of("[1\x7f").find("parse error") != std::string::npos);
   CHECK(error_of("[1\x7f").find('\x7f') == std::string::npos);
+  // nlohmann quotes the whole token it read last (here a 3000-character string): cut.
+  const std::string long_token = error_of("[\"" + std::string(3000, 'a') + "\x01\"]");
+  CHECK(long_token.find("last read: '\"aaaa") != std::string::npos);
+  CHECK(long_token.size() < 300);
 }
