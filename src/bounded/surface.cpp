@@ -150,8 +150,11 @@ class OffReader {
 
   void read(std::vector<Vec3<double>>& points, std::vector<Triangle>& triangles) {
     if (!next_line()) fail(1, "empty file, expected 'OFF'");
-    if (tok_[0] != "OFF") {
-      static const char* variants[] = {"COFF", "NOFF", "CNOFF", "STOFF", "4OFF", "nOFF", "SKEL"};
+    // COFF (a colour on each vertex line: r g b [a], numbers, ignored) is common in CGAL's own
+    // demo data (cactus.off, dino.off); the other variants are refused by name.
+    const bool coloured = tok_[0] == "COFF";
+    if (tok_[0] != "OFF" && !coloured) {
+      static const char* variants[] = {"NOFF", "CNOFF", "STOFF", "4OFF", "nOFF", "SKEL"};
       for (const char* v : variants)
         if (tok_[0] == v)
           fail(line_, std::string("the OFF variant '") + v + "' is not supported (plain ASCII OFF: 'OFF', then 'V F E')");
@@ -174,8 +177,13 @@ class OffReader {
     points.reserve(static_cast<size_t>(std::min(nv, lines_left)));
     for (long long i = 0; i < nv; ++i) {
       if (!next_line()) fail(line_, "the file ends after " + std::to_string(i) + " of " + std::to_string(nv) + " vertices");
-      if (tok_.size() != 3) fail(line_, "vertex " + std::to_string(i) + ": expected 3 coordinates, found " + std::to_string(tok_.size()));
+      if (!coloured && tok_.size() != 3)
+        fail(line_, "vertex " + std::to_string(i) + ": expected 3 coordinates, found " + std::to_string(tok_.size()));
+      if (coloured && tok_.size() != 6 && tok_.size() != 7)
+        fail(line_, "vertex " + std::to_string(i) + ": expected 3 coordinates and a colour (3 or 4 numbers), found " +
+                        std::to_string(tok_.size()) + " fields");
       points.push_back({coordinate(tok_[0]), coordinate(tok_[1]), coordinate(tok_[2])});
+      for (size_t k = 3; k < tok_.size(); ++k) coordinate(tok_[k]);  // the colour: numbers, ignored
     }
     triangles.reserve(static_cast<size_t>(std::min(nf, lines_left)));
     for (long long f = 0; f < nf; ++f) {
@@ -444,9 +452,11 @@ class PlyGuard {
       if (vertex || face) {
         const auto u8 = [&](const char* n) { return scalar(first(e, n), Kind::uint8); };
         if ((u8("red") || u8("r")) && (u8("green") || u8("g")) && (u8("blue") || u8("b"))) {
-          const bool full = u8("red");
-          for (const char* n : full ? std::initializer_list<const char*>{"red", "green", "blue"}
-                                    : std::initializer_list<const char*>{"r", "g", "b"})
+          // Named arrays, not a conditional between two braced lists: the arrays behind those
+          // die before the loop body runs (colored_tetra.ply of CGAL's data read freed names).
+          static const char* const kFull[] = {"red", "green", "blue"};
+          static const char* const kShort[] = {"r", "g", "b"};
+          for (const char* n : u8("red") ? kFull : kShort)
             if (first(e, n) && !u8(n)) return wrong(n, "uchar");
         }
       }

@@ -36,10 +36,10 @@ struct Surface {
 /// edge or vertex, inconsistent orientation, self-intersections, or not bounding a volume.
 /// .ply, .stl and .obj are read by CGAL's readers; .off by the kit's own (CGAL's OFF reader
 /// fails on hostile input: tests/fuzz/README.md), plain ASCII OFF: 'OFF', the counts 'V F E'
-/// (on the same line or the next), V lines of three decimal coordinates, F lines
-/// '3 i j k' (0-based indices; trailing colour numbers ignored), '#' comments to the end of a
-/// line, blank lines anywhere; binary OFF and the variants (COFF, NOFF, 4OFF, ...) are
-/// rejected.  Its errors name the line: "<path>:<line>: <problem>".
+/// (on the same line or the next), V lines of three decimal coordinates (COFF: followed by a
+/// colour of 3 or 4 numbers, ignored), F lines '3 i j k' (0-based indices; trailing colour
+/// numbers ignored), '#' comments to the end of a line, blank lines anywhere; binary OFF and
+/// the other variants (NOFF, 4OFF, ...) are rejected.  Its errors name the line: "<path>:<line>: <problem>".
 Surface read_surface(const std::string& path);
 
 /// The same checks on a surface in memory (e.g. after protection splits).  Returns the

@@ -91,7 +91,12 @@ TEST_CASE("bounded: the kit's OFF reader accepts plain OFF and names the line of
   CHECK(off_error("# comment\n\nOFF 4 4 0 # counts\n0 0 0\n1 0 0 # v1\n0 1 0\n0 0 1\n3 0 2 1 255 0 0\n3 0 1 3\n"
                   "3 1 2 3\r\n3 0 3 2\n\n# end\n") == "");
   CHECK(off_error("") == "1: empty file, expected 'OFF'");
-  CHECK(off_error("COFF\n4 4 0\n") == "1: the OFF variant 'COFF' is not supported (plain ASCII OFF: 'OFF', then 'V F E')");
+  // COFF (CGAL's cactus.off, dino.off): a colour on each vertex line, read as numbers and ignored.
+  CHECK(off_error("COFF\n4 4 0\n0 0 0 192 192 192 255\n1 0 0 1 1 1\n0 1 0 0 0 0 0\n0 0 1 9 9 9 9\n3 0 2 1\n"
+                  "3 0 1 3\n3 1 2 3\n3 0 3 2\n") == "");
+  CHECK(off_error("COFF\n4 4 0\n0 0 0\n") == "3: vertex 0: expected 3 coordinates and a colour (3 or 4 numbers), found 3 fields");
+  CHECK(off_error("COFF\n4 4 0\n0 0 0 1 1 red\n") == "3: not a decimal number: 'red'");
+  CHECK(off_error("NOFF\n4 4 0\n") == "1: the OFF variant 'NOFF' is not supported (plain ASCII OFF: 'OFF', then 'V F E')");
   CHECK(off_error("OFF BINARY\n") == "1: binary OFF is not supported (plain ASCII OFF only)");
   CHECK(off_error("OFF\n4 4\n") == "2: expected the counts 'V F E', found 2 fields");
   // A header announcing more than the file holds: an error, and no more reserved than the file has lines.
@@ -118,6 +123,12 @@ TEST_CASE("bounded: PLY files CGAL's reader would crash on are rejected first", 
   const std::string faces = "element face 4\nproperty list uchar int vertex_indices\nend_header\n";
   const std::string body = "0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n";
   CHECK(surface_error(head + vertices + faces + body, "ply") == "");
+  // Vertex colours (as CGAL's colored_tetra.ply has them): the guard checks their types, and
+  // once read a dangling list of their names (the file then stopped with 'internal error').
+  const std::string coloured = "element vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+                               "property uchar red\nproperty uchar green\nproperty uchar blue\n";
+  CHECK(surface_error(head + coloured + faces + "0 0 0 1 2 3\n1 0 0 4 5 6\n0 1 0 7 8 9\n0 0 1 0 0 0\n"
+                      "3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n", "ply") == "");
   const auto malformed = [](const std::string& text) {
     const std::string msg = surface_error(text, "ply");
     const auto at = msg.find("(malformed ply: ");
