@@ -183,7 +183,7 @@ class OffReader {
         fail(line_, "vertex " + std::to_string(i) + ": expected 3 coordinates and a colour (3 or 4 numbers), found " +
                         std::to_string(tok_.size()) + " fields");
       points.push_back({coordinate(tok_[0]), coordinate(tok_[1]), coordinate(tok_[2])});
-      for (size_t k = 3; k < tok_.size(); ++k) coordinate(tok_[k]);  // the colour: numbers, ignored
+      if (coloured) colour(3);  // checked, ignored
     }
     triangles.reserve(static_cast<size_t>(std::min(nf, lines_left)));
     for (long long f = 0; f < nf; ++f) {
@@ -197,7 +197,16 @@ class OffReader {
         if (v >= nv) fail(line_, "face " + std::to_string(f) + ": vertex index " + tok_[1 + k] + " is out of range (" + std::to_string(nv) + " vertices)");
         t[k] = static_cast<int>(v);
       }
-      for (size_t k = 4; k < tok_.size(); ++k) coordinate(tok_[k]);  // a colour: numbers, ignored
+      // Trailing numbers: in OFF ignored (by CGAL's reader too); in COFF a face colour, which
+      // CGAL's reader reads: 3 or 4 numbers (1 would be a colour-map index, 2 are read past).
+      const size_t extra = tok_.size() - 4;
+      if (coloured && extra != 0 && extra != 3 && extra != 4)
+        fail(line_, "face " + std::to_string(f) + ": expected a colour of 3 or 4 numbers after the indices, found " +
+                        std::to_string(extra));
+      if (coloured && extra > 0)
+        colour(4);
+      else
+        for (size_t k = 4; k < tok_.size(); ++k) coordinate(tok_[k]);  // numbers, ignored
       triangles.push_back(t);
     }
     if (next_line()) fail(line_, "more than the header's " + std::to_string(nf) + " faces");
@@ -236,6 +245,23 @@ class OffReader {
       if (!tok_.empty()) return true;
     }
     return false;
+  }
+
+  /// The colour r g b [a] at tok_[first...]: numbers, and r g b either all integers in
+  /// [0, 255] or all in [0, 1], the two forms CGAL's OFF reader converts to bytes (anything
+  /// else is an out-of-range float-to-byte conversion there, undefined behaviour: found by
+  /// fuzz_surface_off's oracle, which reads every accepted file with CGAL's reader too).
+  void colour(size_t first) const {
+    double c[3];
+    for (size_t k = first; k < tok_.size(); ++k) {
+      const double v = coordinate(tok_[k]);
+      if (k < first + 3) c[k - first] = v;
+    }
+    const bool bytes = std::all_of(c, c + 3, [](double v) { return std::floor(v) == v && v >= 0 && v <= 255; });
+    const bool unit = std::all_of(c, c + 3, [](double v) { return v >= 0 && v <= 1; });
+    if (!bytes && !unit)
+      fail(line_, "the colour " + shown(tok_[first]) + " " + shown(tok_[first + 1]) + " " + shown(tok_[first + 2]) +
+                      " is neither three integers in [0, 255] nor three numbers in [0, 1]");
   }
 
   /// A non-negative decimal integer (digits only, below 2^31).

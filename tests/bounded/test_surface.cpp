@@ -96,6 +96,16 @@ TEST_CASE("bounded: the kit's OFF reader accepts plain OFF and names the line of
                   "3 0 1 3\n3 1 2 3\n3 0 3 2\n") == "");
   CHECK(off_error("COFF\n4 4 0\n0 0 0\n") == "3: vertex 0: expected 3 coordinates and a colour (3 or 4 numbers), found 3 fields");
   CHECK(off_error("COFF\n4 4 0\n0 0 0 1 1 red\n") == "3: not a decimal number: 'red'");
+  // Colours CGAL's reader can convert to bytes only (fuzz_surface_off: 256 made it convert out
+  // of range); face colours too (mesh_with_colors.off has them), 3 or 4 numbers.
+  CHECK(off_error("COFF\n4 4 0\n0 0 0 255 0 0 255\n1 5 0 256 0 0 255\n") ==
+        "4: the colour '256' '0' '0' is neither three integers in [0, 255] nor three numbers in [0, 1]");
+  CHECK(off_error("COFF\n4 4 0\n0 0 0 255 0.5 0 1\n") ==
+        "3: the colour '255' '0.5' '0' is neither three integers in [0, 255] nor three numbers in [0, 1]");
+  CHECK(off_error("COFF\n4 4 0\n0 0 0 1 1 1\n1 0 0 1 1 1\n0 1 0 1 1 1\n0 0 1 1 1 1\n3 0 2 1 0.9 0 0\n"
+                  "3 0 1 3\n3 1 2 3 0 0 0.9 1\n3 0 3 2\n") == "");
+  CHECK(off_error("COFF\n4 4 0\n0 0 0 1 1 1\n1 0 0 1 1 1\n0 1 0 1 1 1\n0 0 1 1 1 1\n3 0 2 1 7\n") ==
+        "7: face 0: expected a colour of 3 or 4 numbers after the indices, found 1");
   CHECK(off_error("NOFF\n4 4 0\n") == "1: the OFF variant 'NOFF' is not supported (plain ASCII OFF: 'OFF', then 'V F E')");
   CHECK(off_error("OFF BINARY\n") == "1: binary OFF is not supported (plain ASCII OFF only)");
   CHECK(off_error("OFF\n4 4\n") == "2: expected the counts 'V F E', found 2 fields");
