@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The only translation unit with CGAL's surface readers and Polygon_mesh_processing.
 #include "bounded/surface.hpp"
+#include "io/parse_number.hpp"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/PLY/PLY_reader.h>
@@ -158,7 +159,7 @@ class OffReader {
       for (const char* v : variants)
         if (tok_[0] == v)
           fail(line_, std::string("the OFF variant '") + v + "' is not supported (plain ASCII OFF: 'OFF', then 'V F E')");
-      fail(line_, "expected 'OFF', found " + shown(tok_[0]));
+      fail(line_, "expected 'OFF', found " + io::quoted_text(tok_[0]));
     }
     std::vector<std::string> counts(tok_.begin() + 1, tok_.end());
     if (counts.empty()) {
@@ -217,12 +218,6 @@ class OffReader {
     throw SurfaceError(path_ + ":" + std::to_string(line) + ": " + what);
   }
 
-  static std::string shown(const std::string& token) {
-    std::string s = "'";
-    for (char c : token.substr(0, 40)) s += (static_cast<unsigned char>(c) < 32 || c == 127) ? '?' : c;
-    return s + (token.size() > 40 ? "...'" : "'");
-  }
-
   static bool space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
 
   /// The tokens of the next line holding any (a '#' token starts a comment to the end of the
@@ -239,7 +234,7 @@ class OffReader {
         if (i == b) break;
         if (text_[b] == '#') break;
         tok_.emplace_back(text_, b, i - b);
-        if (tok_.back().find('#') != std::string::npos) fail(line_, "'#' inside " + shown(tok_.back()) + " (a comment starts after a space)");
+        if (tok_.back().find('#') != std::string::npos) fail(line_, "'#' inside " + io::quoted_text(tok_.back()) + " (a comment starts after a space)");
       }
       pos_ = end + 1;
       if (!tok_.empty()) return true;
@@ -260,16 +255,16 @@ class OffReader {
     const bool bytes = std::all_of(c, c + 3, [](double v) { return std::floor(v) == v && v >= 0 && v <= 255; });
     const bool unit = std::all_of(c, c + 3, [](double v) { return v >= 0 && v <= 1; });
     if (!bytes && !unit)
-      fail(line_, "the colour " + shown(tok_[first]) + " " + shown(tok_[first + 1]) + " " + shown(tok_[first + 2]) +
+      fail(line_, "the colour " + io::quoted_text(tok_[first]) + " " + io::quoted_text(tok_[first + 1]) + " " + io::quoted_text(tok_[first + 2]) +
                       " is neither three integers in [0, 255] nor three numbers in [0, 1]");
   }
 
   /// A non-negative decimal integer (digits only, below 2^31).
   long long integer(const std::string& t, const char* what) const {
     if (t.empty() || t.size() > 10 || t.find_first_not_of("0123456789") != std::string::npos)
-      fail(line_, std::string("the ") + what + " is not a non-negative integer below 2^31: " + shown(t));
+      fail(line_, std::string("the ") + what + " is not a non-negative integer below 2^31: " + io::quoted_text(t));
     const long long v = std::stoll(t);
-    if (v >= (1LL << 31)) fail(line_, std::string("the ") + what + " is not a non-negative integer below 2^31: " + shown(t));
+    if (v >= (1LL << 31)) fail(line_, std::string("the ") + what + " is not a non-negative integer below 2^31: " + io::quoted_text(t));
     return v;
   }
 
@@ -294,10 +289,10 @@ class OffReader {
       while (i < t.size() && std::isdigit(static_cast<unsigned char>(t[i]))) ++i;
       ok = i > exp_begin;
     }
-    if (!ok || i != t.size()) fail(line_, "not a decimal number: " + shown(t));
+    if (!ok || i != t.size()) fail(line_, "not a decimal number: " + io::quoted_text(t));
     errno = 0;
     const double v = std::strtod(t.c_str(), nullptr);
-    if (errno == ERANGE || !std::isfinite(v)) fail(line_, "the number " + shown(t) + " is outside the range of doubles");
+    if (errno == ERANGE || !std::isfinite(v)) fail(line_, "the number " + io::quoted_text(t) + " is outside the range of doubles");
     return v;
   }
 
@@ -375,13 +370,6 @@ class PlyGuard {
     }
   };
 
-  /// At most 40 characters, control characters as '?' (names in messages).
-  static std::string printable(const std::string& t) {
-    std::string s;
-    for (char c : t.substr(0, 40)) s += (static_cast<unsigned char>(c) < 32 || c == 127) ? '?' : c;
-    return t.size() > 40 ? s + "..." : s;
-  }
-
   static Kind kind(const std::string& t) {
     if (t == "char" || t == "int8") return Kind::int8;
     if (t == "uchar" || t == "uint8") return Kind::uint8;
@@ -447,7 +435,7 @@ class PlyGuard {
           std::string type;
           std::size_t n = 0;
           if (!(iss >> type >> n)) return false;
-          elements_.push_back({printable(type), n, {}});
+          elements_.push_back({io::printable_text(type), n, {}});
         } else if (keyword == "end_header") {
           end_header_ = true;
           break;
@@ -471,7 +459,7 @@ class PlyGuard {
   bool types_ok() {
     for (const auto& e : elements_) {
       const auto wrong = [&](const std::string& name, const char* type) {
-        problem_ = "element '" + e.name + "': property '" + printable(name) + "' must be " + type;
+        problem_ = "element '" + e.name + "': property '" + io::printable_text(name) + "' must be " + type;
         return false;
       };
       const bool vertex = e.name == "vertex" || e.name == "vertices", face = e.name == "face" || e.name == "faces";

@@ -76,11 +76,13 @@ mpq_class parse_decimal(const std::string& text, const std::string& whole) {
 
 }  // namespace
 
-std::string quoted_text(const std::string& text) {
-  std::string s = "'";
+std::string printable_text(const std::string& text) {
+  std::string s;
   for (char c : text.substr(0, 40)) s += (static_cast<unsigned char>(c) < 32 || c == 127) ? '?' : c;
-  return s + (text.size() > 40 ? "...'" : "'");
+  return text.size() > 40 ? s + "..." : s;
 }
+
+std::string quoted_text(const std::string& text) { return "'" + printable_text(text) + "'"; }
 
 mpq_class parse_rational(const std::string& text) {
   if (text.empty()) throw ParseError("empty number");

@@ -25,8 +25,10 @@ struct ParseError : std::runtime_error {
 inline constexpr long kMaxExponent = 10000;
 inline constexpr unsigned long kMaxDigits = 20000;
 
-/// `text` as an error message quotes it: in single quotes, at most 40 characters (then
-/// "..."), control characters shown as '?', so the message stays one line whatever the input.
+/// `text` as an error message shows it: at most 40 characters (then "..."), control
+/// characters shown as '?', so the message stays one line whatever the input.
+std::string printable_text(const std::string& text);
+/// printable_text in single quotes (the one home of quoting user input in messages).
 std::string quoted_text(const std::string& text);
 
 /// The exact rational written in `text`; throws ParseError naming the problem.

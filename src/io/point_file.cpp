@@ -2,6 +2,7 @@
 #include "io/point_file.hpp"
 
 #include "io/file_extension.hpp"
+#include "io/parse_number.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -24,14 +25,6 @@ constexpr const char* kWeightsMagic = "sliverkit-weights";
   throw PointFileError(name + ":" + std::to_string(line) + ": " + what);
 }
 
-/// A shortened, printable copy of a token for error messages (no control characters).
-std::string quoted(const std::string& token) {
-  std::string s;
-  for (char c : token.substr(0, 40)) s += (static_cast<unsigned char>(c) < 32 || c == 127) ? '?' : c;
-  if (token.size() > 40) s += "...";
-  return "'" + s + "'";
-}
-
 /// Splits a line into whitespace-separated tokens.
 std::vector<std::string> tokens_of(const char* b, const char* e) {
   std::vector<std::string> out;
@@ -51,9 +44,9 @@ double parse_coordinate(const std::string& token, const std::string& name, long 
   char* end = nullptr;
   errno = 0;
   const double v = std::strtod(s, &end);
-  if (end == s || *end != '\0') fail(name, line, "not a number: " + quoted(token));
-  if (std::isnan(v)) fail(name, line, "NaN is not a coordinate: " + quoted(token));
-  if (std::isinf(v)) fail(name, line, "infinite coordinate: " + quoted(token));
+  if (end == s || *end != '\0') fail(name, line, "not a number: " + quoted_text(token));
+  if (std::isnan(v)) fail(name, line, "NaN is not a coordinate: " + quoted_text(token));
+  if (std::isinf(v)) fail(name, line, "infinite coordinate: " + quoted_text(token));
   return v;
 }
 
@@ -67,7 +60,7 @@ geometry::Vec3<double> parse_point(const std::vector<std::string>& tok, const st
   for (int i = 0; i < 3; ++i) {
     c[i] = parse_coordinate(tok[i], name, line);
     if (!(c[i] >= 0.0 && c[i] < 1.0))
-      fail(name, line, std::string(1, axis[i]) + " = " + quoted(tok[i]) +
+      fail(name, line, std::string(1, axis[i]) + " = " + quoted_text(tok[i]) +
                            " lies outside [0, 1) (points of S0 live in the unit cube)");
   }
   return {c[0], c[1], c[2]};
@@ -255,10 +248,10 @@ std::vector<double> parse_weights(const std::string& text, const std::string& na
     char* end = nullptr;
     errno = 0;
     const double v = std::strtod(s, &end);
-    if (end == s || *end != '\0') fail(name, line, "not a number: " + quoted(tok[0]));
-    if (std::isnan(v)) fail(name, line, "NaN is not a weight: " + quoted(tok[0]));
+    if (end == s || *end != '\0') fail(name, line, "not a number: " + quoted_text(tok[0]));
+    if (std::isnan(v)) fail(name, line, "NaN is not a weight: " + quoted_text(tok[0]));
     if (std::isinf(v))
-      fail(name, line, (errno == ERANGE ? "too large for a double: " : "infinite weight: ") + quoted(tok[0]));
+      fail(name, line, (errno == ERANGE ? "too large for a double: " : "infinite weight: ") + quoted_text(tok[0]));
     w.push_back(v);
   }
   if (static_cast<long>(w.size()) < count)
