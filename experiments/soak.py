@@ -134,6 +134,13 @@ def one(a, index, run, check):
     return f
 
 
+def empty_group():
+    """The tallies of a group of runs (and of all runs)."""
+    return {"runs": 0, "vertices": 0, "invalid": 0, "failed": 0, "kinds": {}, "none_failed": 0, "none_invalid": 0,
+            "changed_runs": 0, "changed_weights": 0, "seconds": 0.0, "mismatch_runs": 0, "pumps": 0,
+            "pumps_changed": 0, "weights_runs": 0, "twins": 0}
+
+
 def pair(a, index, run):
     cross = one(a, index, run, "cross")
     if not run[4]:
@@ -162,10 +169,7 @@ def main():
     here = os.path.dirname(os.path.abspath(__file__))
     sys.path.insert(0, os.path.join(here, "..", "tests", "support"))
     import degenerate_sets  # the one home of the degenerate sets (tests share it)
-    for name, pts in degenerate_sets.sets(a.seed).items():
-        with open(os.path.join(a.work, "degenerate", name + ".xyz"), "w") as f:
-            for p in pts:
-                f.write("%.17g %.17g %.17g\n" % p)
+    degenerate_sets.write_sets(os.path.join(a.work, "degenerate"), a.seed)
     runs = plan(a.seed, a.quick)
     start = time.monotonic()
     results = [None] * len(runs)
@@ -198,10 +202,7 @@ def main():
                     [none["rc"], int(none["valid"]), none["error"],
                      "" if changed is None else int(changed["cells"]), "" if changed is None else changed["weights"],
                      "%.2f" % cross["seconds"], "%.2f" % none["seconds"]]))
-        g = groups.setdefault(run[0], {"runs": 0, "vertices": 0, "invalid": 0, "failed": 0, "kinds": {},
-                                       "none_failed": 0, "none_invalid": 0, "changed_runs": 0, "changed_weights": 0,
-                                       "incomparable": 0, "seconds": 0.0, "mismatch_runs": 0, "pumps": 0,
-                                       "pumps_changed": 0, "weights_runs": 0, "twins": 0})
+        g = groups.setdefault(run[0], empty_group())
         g["runs"] += 1
         g["vertices"] += cross["vertices"]
         g["failed"] += cross["rc"] != 0
@@ -220,9 +221,7 @@ def main():
         g["seconds"] += none["seconds"]
         g["none_failed"] += none["rc"] != 0
         g["none_invalid"] += none["rc"] == 0 and not none["valid"]
-        if changed is None:
-            g["incomparable"] += 1
-        else:
+        if changed is not None:  # both runs wrote their result
             g["changed_runs"] += changed["cells"]
             g["weights_runs"] += changed["weights"] > 0
             g["changed_weights"] += changed["weights"]
@@ -232,9 +231,7 @@ def main():
     os.replace(tmp, a.runs)
 
     # Summary.
-    allg = {"runs": 0, "vertices": 0, "invalid": 0, "failed": 0, "kinds": {}, "none_failed": 0, "none_invalid": 0,
-            "changed_runs": 0, "changed_weights": 0, "incomparable": 0, "seconds": 0.0, "mismatch_runs": 0, "pumps": 0,
-            "pumps_changed": 0, "weights_runs": 0, "twins": 0}
+    allg = empty_group()
     for g in groups.values():
         for k, v in g.items():
             if k == "kinds":

@@ -35,13 +35,15 @@ def sets(seed, k=6):
     }
 
 
-def main():
-    out, seed = sys.argv[1], int(sys.argv[2])
-    k = int(sys.argv[3]) if len(sys.argv) > 3 else 6
+def write_sets(out, seed, k=6):
     for name, pts in sets(seed, k).items():
         with open(f"{out}/{name}.xyz", "w") as f:
             for p in pts:
                 f.write("%.17g %.17g %.17g\n" % p)
+
+
+def main():
+    write_sets(sys.argv[1], int(sys.argv[2]), int(sys.argv[3]) if len(sys.argv) > 3 else 6)
 
 
 if __name__ == "__main__":
