@@ -57,7 +57,7 @@ add_custom_target(sliverkit_revision
 # lower floor f only (the sources include "f/name.hpp"), so an upward #include names a file
 # that does not exist on that target's include path and fails to compile.  The test
 # "layers: upward_include" (tests/layers/) keeps this checked.  src/README.md draws the floors.
-set(SLIVERKIT_FLOORS geometry constants pointsets triangulation quality io exudation bounded claims studies cli)
+set(SLIVERKIT_FLOORS resources geometry constants pointsets triangulation quality io exudation bounded claims studies cli)
 set(SLIVERKIT_FLOOR_ROOT ${CMAKE_BINARY_DIR}/floors)
 file(REMOVE_RECURSE ${SLIVERKIT_FLOOR_ROOT})  # laid anew: no stale link survives a reordering
 set(below "")

@@ -5,6 +5,7 @@
 #include "bounded/protection.hpp"
 #include "geometry/number.hpp"
 #include "geometry/orthosphere.hpp"
+#include "resources/memory_budget.hpp"
 
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -321,7 +322,8 @@ RefineReport DomainDelaunay::refine(const RefineOptions& o) {
       std::vector<Cell> created;
       m.t.incident_cells(v, std::back_inserter(created));
       for (Cell x : created) m.label(x, true);
-      ++rr.inserted;
+      if (++rr.inserted % 256 == 0)  // the memory budget, as the mesh grows
+        resources::check_memory("the sink insertion (R)", m.points.size(), resources::PeakPerVertex::bounded_mesh);
       if (++r.inserted >= o.max_insertions) {
         r.capped = true;
         break;

@@ -4,6 +4,7 @@
 #include "constants/parameters.hpp"
 #include "exudation/mesh.hpp"
 #include "geometry/orthosphere.hpp"
+#include "resources/memory_budget.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -145,6 +146,7 @@ PipelineResult run_pipeline(const Surface& input, const PipelineOptions& o) {
     if (o.progress) o.progress(s);
   };
   const auto t_all = std::chrono::steady_clock::now();
+  resources::check_memory("the input surface", input.points.size(), resources::PeakPerVertex::bounded_mesh);
   PipelineResult r;
   r.input = input;
   // B: protection.

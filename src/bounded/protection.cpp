@@ -3,6 +3,7 @@
 
 #include "geometry/number.hpp"
 #include "geometry/orthosphere.hpp"
+#include "resources/memory_budget.hpp"
 
 #include <CGAL/mpq_class.h>
 
@@ -676,7 +677,8 @@ ProtectionReport protect(Surface& s, size_t max_splits, const MissingFaces& miss
       for (int f : faces) touched[f] = 1;
       split_at[c.edge] = static_cast<int>(s.points.size());
       s.points.push_back(m);
-      ++r.splits;
+      if (++r.splits % 256 == 0)  // the memory budget, as the surface grows
+        resources::check_memory("protection", s.points.size(), resources::PeakPerVertex::bounded_mesh);
     }
     std::vector<Triangle> next;
     next.reserve(s.triangles.size() + 2 * split_at.size());

@@ -3,11 +3,13 @@
 #include "sliverkit_revision.h"
 #include "cli/command.hpp"
 #include "constants/parameters.hpp"
+#include "resources/memory_budget.hpp"
 
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <new>
 
 namespace sliverkit::cli {
 
@@ -29,9 +31,15 @@ int main(int argc, char** argv) {
   std::sort(registry.begin(), registry.end(),
             [](const CommandSpec& a, const CommandSpec& b) { return a.name < b.name; });
   std::vector<std::pair<CLI::App*, std::function<int()>>> actions;
+  // Every command runs under a memory budget (resources/memory_budget.hpp, issue 18).
+  std::string memory_budget = "75%";
   for (auto& spec : registry) {
     CLI::App* sub = app.add_subcommand(spec.name, spec.summary);
     actions.emplace_back(sub, spec.setup(*sub));
+    sub->add_option("--memory-budget", memory_budget,
+                    "stop with an error (exit 4) before the run needs more memory: a size (2G, 512M), a "
+                    "percentage of physical memory, or none")
+        ->capture_default_str();
   }
   try {
     app.parse(argc, argv);
@@ -46,8 +54,27 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
+    const std::uint64_t budget = sliverkit::resources::parse_memory_budget(memory_budget);
+    sliverkit::resources::set_memory_budget(
+        budget, "--memory-budget " + memory_budget +
+                    (memory_budget.back() == '%'
+                         ? " of " + sliverkit::resources::format_bytes(sliverkit::resources::physical_memory_bytes())
+                         : std::string()));
+  } catch (const sliverkit::resources::MemoryBudgetSyntaxError& e) {
+    std::cerr << "sliverkit: error: " << e.what() << "\n";
+    return 2;
+  }
+  try {
     for (auto& [sub, action] : actions)
       if (sub->parsed()) return action();
+  } catch (const sliverkit::resources::MemoryBudgetExceeded& e) {  // before InputError: not bad input
+    std::cerr << "sliverkit: error: " << e.what() << "\n";
+    return 4;
+  } catch (const std::bad_alloc&) {  // the backstop above the budget refused an allocation
+    std::cerr << "sliverkit: error: memory budget: an allocation was refused under the budget of "
+              << sliverkit::resources::format_bytes(sliverkit::resources::memory_budget())
+              << " (--memory-budget); give a smaller input or a larger budget\n";
+    return 4;
   } catch (const InputError& e) {
     std::cerr << "sliverkit: error: " << e.what() << "\n";
     return 2;

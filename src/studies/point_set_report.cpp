@@ -2,6 +2,7 @@
 #include "studies/point_set_report.hpp"
 
 #include "io/atomic_file.hpp"
+#include "resources/memory_budget.hpp"
 #include "triangulation/periodic_triangulation.hpp"
 #include "triangulation/validate.hpp"
 
@@ -23,7 +24,10 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 PointSetReport point_set_report(const PointSetStudy& s) {
   const pointsets::GeneratorOptions& g = s.generator;
-  const triangulation::RefinementOptions& ro = s.refinement;
+  // The points job needs less per point than an exudation (resources/memory_budget.hpp).
+  triangulation::RefinementOptions ro = s.refinement;
+  ro.peak_bytes_per_point = resources::PeakPerVertex::points;
+  resources::check_memory("the generated point set", g.n, ro.peak_bytes_per_point);
   PointSetReport r_out;
   nlohmann::json& report = r_out.report;
   report["generator"] = pointsets::to_string(g.generator);

@@ -5,6 +5,7 @@
 #include "io/atomic_file.hpp"
 #include "io/point_file.hpp"
 #include "pointsets/generators.hpp"
+#include "resources/memory_budget.hpp"
 #include "triangulation/periodic_triangulation.hpp"
 #include "triangulation/refine.hpp"
 
@@ -17,7 +18,9 @@ std::vector<geometry::Vec3<double>> load_points(const PointSource& s, nlohmann::
   if (!s.file.empty()) {
     try {
       record["input"] = s.file;
-      return io::read_points(s.file);
+      auto points = io::read_points(s.file);
+      resources::check_memory("the point file", points.size(), resources::PeakPerVertex::periodic_exudation);
+      return points;
     } catch (const io::PointFileError& e) {
       throw io::InputError(e.what());
     }
@@ -34,6 +37,7 @@ std::vector<geometry::Vec3<double>> load_points(const PointSource& s, nlohmann::
   g.n = s.n;
   g.seed = s.seed;
   record["input"] = {{"n", s.n}, {"rho0", s.rho0}, {"seed", s.seed}, {"generator", s.generator}};
+  resources::check_memory("the generated point set", s.n, resources::PeakPerVertex::periodic_exudation);
   auto points = pointsets::generate_points(g);
   if (s.rho0 == 0) return points;
   triangulation::RefinementOptions ro;

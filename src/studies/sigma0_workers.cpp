@@ -5,6 +5,7 @@
 #include "exudation/exude.hpp"
 #include "io/atomic_file.hpp"
 #include "pointsets/generators.hpp"
+#include "resources/memory_budget.hpp"
 #include "studies/periodic_run.hpp"
 #include "studies/sigma0_csv.hpp"
 #include "studies/sigma0_mpi.hpp"
@@ -211,10 +212,15 @@ struct Worker {
   std::set<size_t> received;
 };
 
-Worker spawn_worker(const Plan& plan, std::vector<size_t> runs) {
+Worker spawn_worker(const Plan& plan, std::vector<size_t> runs, size_t jobs) {
   Worker w;
   w.runs = std::move(runs);
   std::tie(w.pid, w.fd) = fork_with_pipe([&](int to_supervisor) {
+    // The memory budget is the process's; this worker's share of it (a run over its share is
+    // recorded as failed, the others go on).
+    if (jobs > 1 && resources::memory_budget() > 0)
+      resources::set_memory_budget(resources::memory_budget() / jobs,
+                                   resources::memory_budget_origin() + ", shared by " + std::to_string(jobs) + " jobs");
     try {
       work(plan, w.runs, to_supervisor);
     } catch (const std::exception& e) {
@@ -279,7 +285,7 @@ SweepSummary sweep(const Plan& plan, const sigma0_mpi::Session& mpi) {
   for (size_t j = 0; j < jobs && j < mine.size(); ++j) {
     std::vector<size_t> share;
     for (size_t u = j; u < mine.size(); u += jobs) share.push_back(mine[u]);
-    workers.push_back(spawn_worker(plan, std::move(share)));
+    workers.push_back(spawn_worker(plan, std::move(share), jobs));
   }
 
   const size_t total = plan.runs.size();

@@ -321,6 +321,8 @@ RefinementResult refine_to_ratio(const std::vector<Vec3<double>>& initial, const
   check_input(initial);
   if (!constants::rho0_in_range(opt.rho0))  // exactly, on the double (constants/parameters)
     throw TriangulationError("rho0 must be at least sqrt(6)/4 ~ 0.6124 (the regular tetrahedron's ratio)");
+  constexpr const char* kStage = "the refinement to Ratio Property";
+  resources::check_memory(kStage, initial.size(), opt.peak_bytes_per_point);
   RefinementResult res;
   res.points = initial;
   P3DT3 t(kUnitCube);
@@ -451,7 +453,7 @@ RefinementResult refine_to_ratio(const std::vector<Vec3<double>>& initial, const
       index[key_of(x.x, x.y, x.z)] = static_cast<int>(res.points.size());
       res.points.push_back(x);
       grid.add(x);
-      ++rs.inserted;
+      if (++rs.inserted % 256 == 0) resources::check_memory(kStage, res.points.size(), opt.peak_bytes_per_point);
     }
     res.rounds.push_back(rs);
     if (rs.inserted == 0) {

@@ -8,6 +8,7 @@
 // saying so and giving the value reached (rho0 < 1 need not terminate).
 #pragma once
 #include "geometry/vec3.hpp"
+#include "resources/memory_budget.hpp"
 
 #include <string>
 #include <vector>
@@ -18,6 +19,9 @@ struct RefinementOptions {
   double rho0 = 1.0;
   size_t max_points = 0;  ///< 0: 50 n + 1000
   int max_rounds = 200;
+  /// The caller's job's peak bytes per point, for the memory budget checked as the set grows
+  /// (resources/memory_budget.hpp): by default a refine-then-exude job's.
+  double peak_bytes_per_point = resources::PeakPerVertex::periodic_exudation;
 };
 
 struct RoundStats {
