@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// `sliverkit stats FILE`: the periodic Delaunay triangulation of a point file, validated
-// exactly (by default), and its quality statistics as both papers report them
+// `sliverkit stats FILE [--weights W]`: the periodic Delaunay (with weights: regular)
+// triangulation of a point file, validated exactly (by default), and its quality statistics as both papers report them
 // (studies/stats_report.hpp), as a table or JSON; the ratio-angle plot of the experimental
 // paper's Fig. 3 (--plot) and the mesh with per-cell fields (--mesh).  A failed validation
 // is an error (one line, exit 2, no output).  The same file gives the same bytes.
@@ -28,6 +28,8 @@ struct StatsOptions {
   std::string convention = "true";
   bool self_check = true;  ///< exact validation (default on; --no-self-check skips it)
   double rho0 = 0;         ///< > 0: also certify Ratio Property [rho0] exactly
+  std::string weights;     ///< a weights file: the regular triangulation, its Weight Property
+  double omega0 = 0.45;
 };
 
 int run_stats(const StatsOptions& o) {
@@ -50,7 +52,7 @@ int run_stats(const StatsOptions& o) {
 
   so.fuzzy_epsilon = o.fuzzy;
   so.keep_cells = !o.plot.empty() || !o.mesh_out.empty();
-  const studies::StatsReport r = studies::stats_report({o.file, so, o.self_check, o.rho0});
+  const studies::StatsReport r = studies::stats_report({o.file, so, o.self_check, o.rho0, o.weights, o.omega0});
   const quality::Statistics& st = r.statistics;
 
   // Every output is built in memory first; files are written atomically only after all of
@@ -93,6 +95,11 @@ void declare_options(CLI::App& sub, StatsOptions& o) {
                "exact validation: prove the triangulation is the periodic Delaunay triangulation "
                "(on by default; a failure exits 2)");
   sub.add_option("--rho0", o.rho0, "also certify Ratio Property [rho0] (max r/l <= rho0) exactly");
+  sub.add_option("--weights", o.weights,
+                 "a weights file (as exude --weights writes): the periodic regular triangulation of the "
+                 "weighted points instead, and its Weight Property [omega0] decided exactly");
+  sub.add_option("--omega0", o.omega0, "with --weights: the Weight Property parameter in (0, 1/2)")
+      ->capture_default_str();
 }
 
 OptionsCommand<StatsOptions> reg{
