@@ -292,7 +292,9 @@ class OffReader {
     if (!ok || i != t.size()) fail(line_, "not a decimal number: " + io::quoted_text(t));
     errno = 0;
     const double v = std::strtod(t.c_str(), nullptr);
-    if (errno == ERANGE || !std::isfinite(v)) fail(line_, "the number " + io::quoted_text(t) + " is outside the range of doubles");
+    // Overflow is an error; underflow is not (strtod's ERANGE with a subnormal or zero result
+    // is the correctly rounded value: a vertex one ulp from the plane z = 0 is at 5e-324).
+    if (!std::isfinite(v)) fail(line_, "the number " + io::quoted_text(t) + " is outside the range of doubles");
     return v;
   }
 

@@ -117,6 +117,9 @@ TEST_CASE("bounded: the kit's OFF reader accepts plain OFF and names the line of
   CHECK(off_error("OFF\n4 4 0\n0 0 0\n1 0 nan\n") == "4: not a decimal number: 'nan'");
   CHECK(off_error("OFF\n4 4 0\n0 0 0\n1 0 0x1p3\n") == "4: not a decimal number: '0x1p3'");
   CHECK(off_error("OFF\n4 4 0\n0 0 0\n1 0 1e999\n") == "4: the number '1e999' is outside the range of doubles");
+  // Underflow is rounding, not an error: a vertex one ulp below the plane z = 0 (issue 18).
+  CHECK(off_error("OFF\n4 4 0\n0 0 -5e-324\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n") == "");
+  CHECK(off_error("OFF\n4 4 0\n0 0 1e-400\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n") == "");
   CHECK(off_error("OFF\n4 4 0\n0 0 0#c\n") == "3: '#' inside '0#c' (a comment starts after a space)");
   CHECK(off_error("OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n4 0 1 2 3\n") == "7: face 0 has 4 vertices (triangle meshes only)");
   CHECK(off_error("OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 4\n") ==
