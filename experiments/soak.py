@@ -34,19 +34,24 @@ SURFACES = ["cube", "sphere", "torus", "permutahedron_small", "wheel_small", "to
 
 
 def plan(seed, quick):
-    """Every run: (group, name, kind, args); kind 'periodic' (exude) or 'bounded' (mesh)."""
-    runs = []
-    combos = list(itertools.product(["uniform", "jittered", "bcc"], CRITERIA, ORDERS))
-    sizes = [300] if quick else [1000, 1500]
-    # The random sets: every generator, criterion and order at each size; the double-trusted
-    # twin (--check none) at the first size only (the cross runs count, pump by pump, what
-    # double would change everywhere).
+    """The point sets to refine first, [(file, args of `sliverkit points`)], and every run:
+    (group, name, kind, args, twin); kind 'periodic' (exude) or 'bounded' (mesh), twin: also
+    run with double trusted."""
+    runs, refinements = [], []
+    sizes = [300] if quick else [1000, 2000, 3000]
+    # The random sets: each generator at each size refined once to Ratio Property [1]
+    # (`sliverkit points`, the refinement `exude --n` runs), then exuded under every criterion
+    # and order; the double-trusted twin (--check none) at the first size only (the cross runs
+    # count, pump by pump, what double would change everywhere).
     for j, n in enumerate(sizes):
-        for i, (gen, crit, order) in enumerate(combos):
-            s = seed + 100 * j + i
-            runs.append(("periodic random", f"{gen} n={n} seed={s}", "periodic",
-                         ["--n", str(n), "--generator", gen, "--seed", str(s), "--criterion", crit, "--order", order],
-                         j == 0))
+        for k, gen in enumerate(["uniform", "jittered", "bcc"]):
+            s = seed + 100 * j + k
+            f = f"{gen}-{n}-{s}.pts"
+            refinements.append((f, ["--n", str(n), "--rho0", "1", "--generator", gen, "--seed", str(s)]))
+            for i, (crit, order) in enumerate(itertools.product(CRITERIA, ORDERS)):
+                runs.append(("periodic random", f"{gen} n={n} seed={s}", "periodic",
+                             ["--points", "@pointsets/" + f, "--seed", str(s + i), "--criterion", crit,
+                              "--order", order], j == 0))
     # The degenerate sets and the surfaces: every criterion, the orders in turn.
     turn = lambda i: ORDERS[i % len(ORDERS)]
     for k, name in enumerate(["cubic", "fcc", "bcc", "ulp_pairs", "ulp_faces", "binades"]):
@@ -59,13 +64,15 @@ def plan(seed, quick):
             runs.append(("bounded", name, "bounded",
                          [f"@datasets/{name}.off", "--seed", str(seed + i), "--criterion", crit, "--order",
                           turn(i + k)], True))
-    return runs
+    return refinements, runs
 
 
 def resolve(args, a):
     out = []
     for x in args:
-        if x.startswith("@degenerate/"):
+        if x.startswith("@pointsets/"):
+            x = os.path.join(a.work, "pointsets", x[len("@pointsets/"):])
+        elif x.startswith("@degenerate/"):
             x = os.path.join(a.work, "degenerate", x[len("@degenerate/"):])
         elif x.startswith("@datasets/"):
             x = os.path.join(a.datasets, x[len("@datasets/"):])
@@ -170,8 +177,22 @@ def main():
     sys.path.insert(0, os.path.join(here, "..", "tests", "support"))
     import degenerate_sets  # the one home of the degenerate sets (tests share it)
     degenerate_sets.write_sets(os.path.join(a.work, "degenerate"), a.seed)
-    runs = plan(a.seed, a.quick)
+    refinements, runs = plan(a.seed, a.quick)
     start = time.monotonic()
+    os.makedirs(os.path.join(a.work, "pointsets"), exist_ok=True)
+
+    def refine(r):
+        f, args = r
+        p = subprocess.run([a.sliverkit, "points"] + args + ["--out", os.path.join(a.work, "pointsets", f)],
+                           stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+        if p.returncode != 0:
+            sys.exit(f"soak: sliverkit points {' '.join(args)} failed: {p.stderr.strip()[-300:]}")
+        return f
+
+    with cf.ThreadPoolExecutor(max_workers=a.jobs) as ex:
+        for f in ex.map(refine, refinements):
+            print(f"soak: refined {f}", file=sys.stderr, flush=True)
+    seconds_refinement = time.monotonic() - start
     results = [None] * len(runs)
     with cf.ThreadPoolExecutor(max_workers=a.jobs) as ex:
         futures = [ex.submit(pair, a, i, r) for i, r in enumerate(runs)]
@@ -249,7 +270,8 @@ def main():
     P()
     P(a.header)
     P(f"Seed {a.seed}; {len(runs)} inputs, each run with `--check cross`, {allg['twins']} of them again with "
-      f"`--check none` (double trusted); {a.jobs} job(s); {wall:.0f} s wall.")
+      f"`--check none` (double trusted); {a.jobs} job(s); {wall:.0f} s wall, of which {seconds_refinement:.0f} s "
+      f"refining the {len(refinements)} random point sets (not in the groups' seconds).")
     P()
     P(f"- **{dec(allg):,} decisions cross-checked** (double against exact), **{mis(allg):,} mismatches** "
       f"(the exact answer used), in {allg['mismatch_runs']} of {allg['runs']} runs.")
@@ -291,8 +313,9 @@ def main():
         for (mode, e), names in sorted(errors.items()):
             P(f"- `--check {mode}`: {e} — {len(names)} runs ({', '.join(sorted(set(names)))})")
         P()
-    P("Groups: *periodic random* — `sliverkit exude --n N --generator G` (refined to Ratio Property [1]) for "
-      "G in uniform, jittered, bcc, every criterion (sigma, zeta, sine) and order (input, random, worst-first); "
+    P("Groups: *periodic random* — `sliverkit points --n N --rho0 1 --generator G` for G in uniform, jittered, "
+      "bcc and N in " + ", ".join(sorted({r[1][1] for r in refinements}, key=int)) + ", each set then through "
+      "`sliverkit exude --points` under every criterion (sigma, zeta, sine) and order (input, random, worst-first); "
       "*periodic degenerate* — the sets of tests/support/degenerate_sets.py (cubic and FCC lattices, BCC, "
       "ulp pairs, ulp from the faces, many binades) through `sliverkit exude --points`; *bounded* — "
       "`sliverkit mesh` on the small data sets of experiments/datasets.sh (B → I → R → X, X cross-checked). "
