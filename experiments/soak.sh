@@ -7,8 +7,8 @@
 # from it), builds the small bounded data sets, and writes experiments/SOAK.md and
 # experiments/soak/runs.csv.
 #   experiments/soak.sh [--build DIR] [--work DIR] [--jobs J] [--seed S] [--quick] [--report FILE]
-# --quick: a few inputs (a minute; for trying it, not for the committed report).  The full soak
-# takes about 30 minutes on 2 cores with --jobs 2.
+# --quick: a few inputs (4 minutes; for trying it, not for the committed report).  The full soak
+# takes about 25 minutes on 2 cores with --jobs 2.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 source "$root/scripts/provenance.sh"
