@@ -38,7 +38,7 @@ def plan(seed, quick):
     (group, name, kind, args, twin); kind 'periodic' (exude) or 'bounded' (mesh), twin: also
     run with double trusted."""
     runs, refinements = [], []
-    sizes = [300] if quick else [1000, 2000]
+    sizes = [300] if quick else [1000, 2000, 3000]
     # The random sets: each generator at each size refined once to Ratio Property [1]
     # (`sliverkit points`, the refinement `exude --n` runs), then exuded under every criterion
     # and order; the double-trusted twin (--check none) at the first size only (the cross runs
