@@ -8,7 +8,7 @@
 # experiments/soak/runs.csv.
 #   experiments/soak.sh [--build DIR] [--work DIR] [--jobs J] [--seed S] [--quick] [--report FILE]
 # --quick: a few inputs (4 minutes; for trying it, not for the committed report).  The full soak
-# takes about 15 minutes on 2 cores with --jobs 2 (an idle machine).
+# takes about 7 minutes on 2 cores with --jobs 2 (an idle machine; twice that under load).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 source "$root/scripts/provenance.sh"
