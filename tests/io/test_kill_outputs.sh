@@ -6,7 +6,8 @@
 # output's own name must be the uninterrupted run's (the outputs are deterministic and written to
 # NAME.tmp, then renamed): the same bytes, or for the JSON/CSV reports, which carry run times,
 # the same values but the times (table.md too).  Never a partial or corrupt file under the output name.  A NAME.tmp left behind shows the kill landed during a write; such kills are
-# counted, as are kills after the run had finished.  Then `sliverkit sigma0` is killed the same way
+# counted, as are kills after the run had finished; more kills are aimed at the writes (the
+# moment each NAME.tmp appears), and some must land there.  Then `sliverkit sigma0` is killed the same way
 # and resumed (below).  Usage: test_kill_outputs.sh /path/to/sliverkit
 source "$(dirname "$0")/../support/cli_lib.sh" "$1"
 
@@ -153,8 +154,53 @@ for cmd in exude mesh; do
     if [ "$present" -eq "$(echo "$outputs" | wc -l)" ]; then finished=$((finished + 1)); elif [ "$present" -gt 0 ]; then partial_runs=$((partial_runs + 1)); fi
   done
   echo "  $cmd: $kills kills over ${duration} ms: $during_write during a write (NAME.tmp left), $partial_runs with some outputs complete, $finished after every output was written"
+  # Aimed kills: the moments above rarely fall inside a write (the outputs are written in the
+  # last few milliseconds), so the run is also killed the moment the j-th NAME.tmp appears
+  # (a watcher polling the output directories), for every output j in turn, a few times each.
+  n_outputs=$(echo "$outputs" | wc -l)
+  aimed=0 aimed_during=0
+  repeats=$(( n_outputs < 4 ? 4 : 2 ))  # a watcher can miss a small file's write: each output several times
+  for j in $(for r in $(seq 1 "$repeats"); do seq 1 "$n_outputs"; done); do
+    d="$tmp/aim_${cmd}_$aimed"
+    mkdir -p "$d"
+    case $cmd in
+      exude) watch=("$d") argv=(exude --points "$tmp/p.pts" --quiet --weights "$d/w.txt" --mesh "$d/final.vtu") ;;
+      mesh) mkdir -p "$d/out"; watch=("$d/out") argv=(mesh "$tmp/ball.off" --out "$d/out" --no-figure --quiet) ;;
+    esac
+    landed=$(/usr/bin/env python3 - "$j" "${watch[@]}" -- "$sk" "${argv[@]}" <<'PYKILL'
+import os, signal, subprocess, sys
+j = int(sys.argv[1]); k = sys.argv.index("--")
+dirs, cmd = sys.argv[2:k], sys.argv[k + 1:]
+p = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+seen = set()
+while p.poll() is None:
+    for d in dirs:
+        try:
+            names = os.listdir(d)
+        except OSError:
+            continue
+        seen.update(n for n in names if n.endswith(".tmp"))
+    if len(seen) >= j:
+        p.send_signal(signal.SIGKILL)
+        p.wait()
+        break
+print("during-write" if len(seen) >= j else "finished")
+PYKILL
+)
+    aimed=$((aimed + 1))
+    if [ "$landed" = during-write ] && [ -n "$(find "$d" -name '*.tmp')" ]; then aimed_during=$((aimed_during + 1)); fi
+    for o in $outputs; do
+      if [ -e "$d/$o" ] && ! same_output "$d/$o" "$ref/$o"; then
+        echo "  aimed kill $j of $cmd: $o differs from the uninterrupted run's"
+        bad=$((bad + 1))
+      fi
+    done
+  done
+  echo "  $cmd: $aimed aimed kills, $aimed_during of them during a write (NAME.tmp left)"
+  during_write=$((during_write + aimed_during))
   total_during_write=$((total_during_write + during_write))
   check "$cmd: after every kill, each file under an output name is the uninterrupted run's" test "$bad" -eq 0
+  check "$cmd: kills landed during a write ($during_write)" test "$during_write" -gt 0
 done
 echo "  kills that landed during a write, in all: $total_during_write"
 
