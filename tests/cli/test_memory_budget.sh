@@ -3,7 +3,8 @@
 # The memory budget (issue 18, deliverable 6; src/resources/memory_budget.hpp): every command
 # takes --memory-budget; a run that would exceed it stops while it grows with one line naming
 # the stage, the size and the budget, exit 4, and no output file; a bad budget is bad input
-# (exit 2); the same runs under a sufficient budget succeed.  Usage: test_memory_budget.sh BIN
+# (exit 2); the same runs under a sufficient budget succeed; sigma0's workers share the budget.
+# Usage: test_memory_budget.sh BIN
 source "$(dirname "$0")/../support/cli_lib.sh" "$1"
 
 # expect_budget <description> <args...>: exit 4, one line on stderr naming the budget.
@@ -80,4 +81,13 @@ check "mesh: stopped in the sink insertion" test $? -eq 0
 check "mesh: no X.mesh" test ! -e "$tmp/m/X.mesh"
 "$sk" mesh "$tmp/ico.off" --quiet --no-figure --out "$tmp/m2" --memory-budget 2G >/dev/null 2>"$tmp/err"
 check "mesh under a sufficient budget succeeds" test $? -eq 0 -a -s "$tmp/m2/X.mesh"
+# sigma0: the budget is shared by the worker processes; a run over its share is recorded as
+# failed (the sweep goes on), and the same sweep in one job, with the whole budget, runs.
+sweep=(sigma0 --rho0 1 --omega0 0.45 --n 500 --order random --criterion sigma --seeds 2 --quiet --memory-budget 120M)
+"$sk" "${sweep[@]}" --jobs 2 --out "$tmp/s2" >/dev/null 2>&1
+check "sigma0 --jobs 2 under a shared budget finishes" test $? -eq 0
+check "sigma0 --jobs 2: each run over its share recorded as failed" \
+  test "$(grep -c 'failed:refinement: memory budget: at [0-9]* vertices.*over the budget of 60.0 MiB (--memory-budget 120M; shared by 2 jobs)' "$tmp/s2/sigma0.csv")" -eq 2
+"$sk" "${sweep[@]}" --jobs 1 --out "$tmp/s1" >/dev/null 2>&1
+check "sigma0 --jobs 1: the whole budget suffices" test "$(grep -c ',ok,' "$tmp/s1/sigma0.csv")" -eq 2
 exit $fail
