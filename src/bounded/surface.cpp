@@ -54,15 +54,46 @@ int find(std::vector<int>& parent, int x) {
   return x;
 }
 
+/// The names of a surface's elements in messages: "point 7", "triangle 12", and, when the
+/// lines they were read from are known, the error's "<path>:<line>: " prefix (the first
+/// element named) and " (line L)" after every other element named.
+struct Names {
+  const SourceLines* lines;
+  long first_line = 0;  // the line of the first element named, for the prefix
+
+  std::string element(const char* kind, long i, const std::vector<long>* at) {
+    std::string s = std::string(kind) + " " + std::to_string(i);
+    if (!lines || !at || i < 0 || static_cast<size_t>(i) >= at->size()) return s;
+    const long l = (*at)[static_cast<size_t>(i)];
+    if (first_line == 0) {
+      first_line = l;
+      return s;
+    }
+    return s + " (line " + std::to_string(l) + ")";
+  }
+  std::string point(long i) { return element("point", i, lines ? &lines->point_lines : nullptr); }
+  std::string triangle(long i) { return element("triangle", i, lines ? &lines->triangle_lines : nullptr); }
+  /// The SurfaceError of `what`, prefixed with the path and the first named element's line.
+  SurfaceError error(const std::string& what) const {
+    if (!lines || first_line == 0) return SurfaceError(what);
+    return SurfaceError(lines->path + ":" + std::to_string(first_line) + ": " + what);
+  }
+};
+
 /// The combinatorial checks: indices, degenerate faces, closedness, edge manifoldness,
-/// orientation consistency, vertex manifoldness.  Throws SurfaceError.
-void check_combinatorics(const Surface& s) {
+/// orientation consistency, vertex manifoldness.  Throws SurfaceError (naming lines when known).
+void check_combinatorics(const Surface& s, const SourceLines* lines) {
+  const auto names = [&] { return Names{lines}; };
   const int n = static_cast<int>(s.points.size());
   if (s.triangles.empty()) throw SurfaceError("the surface has no triangles");
   for (int i = 0; i < n; ++i) {
     const auto& p = s.points[i];
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
-      throw SurfaceError("point " + std::to_string(i) + " has a non-finite coordinate");
+    {
+      Names m = names();
+      const std::string what = m.point(i) + " has a non-finite coordinate";
+      throw m.error(what);
+    }
   }
   {  // duplicate points
     std::vector<int> order(n);
@@ -71,14 +102,22 @@ void check_combinatorics(const Surface& s) {
     std::sort(order.begin(), order.end(), [&](int a, int b) { return key(a) < key(b); });
     for (int i = 1; i < n; ++i)
       if (key(order[i]) == key(order[i - 1]))
-        throw SurfaceError("points " + std::to_string(std::min(order[i], order[i - 1])) + " and " +
-                           std::to_string(std::max(order[i], order[i - 1])) + " coincide at " + xyz(s.points[order[i]]));
+      {
+        Names m = names();
+        const std::string a = m.point(std::min(order[i], order[i - 1]));
+        const std::string b = m.point(std::max(order[i], order[i - 1]));
+        throw m.error(a + " and " + b + " coincide at " + xyz(s.points[order[i]]));
+      }
   }
   std::vector<char> used(n, 0);
   for (size_t f = 0; f < s.triangles.size(); ++f) {
     const auto& t = s.triangles[f];
     for (int v : t) {
-      if (v < 0 || v >= n) throw SurfaceError("triangle " + std::to_string(f) + " has a vertex index out of range");
+      if (v < 0 || v >= n) {
+        Names m = names();
+        const std::string what = m.triangle(static_cast<long>(f)) + " has a vertex index out of range";
+        throw m.error(what);
+      }
       used[v] = 1;
     }
     const auto& a = s.points[t[0]];
@@ -86,10 +125,18 @@ void check_combinatorics(const Surface& s) {
     const auto& c = s.points[t[2]];
     if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2] ||
         CGAL::collinear(Point(a.x, a.y, a.z), Point(b.x, b.y, b.z), Point(c.x, c.y, c.z)))
-      throw SurfaceError("triangle " + std::to_string(f) + " is degenerate (its vertices are collinear)");
+    {
+      Names m = names();
+      const std::string what = m.triangle(static_cast<long>(f)) + " is degenerate (its vertices are collinear)";
+      throw m.error(what);
+    }
   }
   for (int i = 0; i < n; ++i)
-    if (!used[i]) throw SurfaceError("point " + std::to_string(i) + " is not a vertex of any triangle");
+    if (!used[i]) {
+      Names m = names();
+      const std::string what = m.point(i) + " is not a vertex of any triangle";
+      throw m.error(what);
+    }
   // Each undirected edge must be used by exactly two triangles, in opposite directions.
   std::map<std::pair<int, int>, std::vector<std::pair<int, bool>>> edges;  // (min,max) -> (face, forward)
   for (size_t f = 0; f < s.triangles.size(); ++f)
@@ -99,21 +146,32 @@ void check_combinatorics(const Surface& s) {
     }
   size_t border = 0;
   std::pair<int, int> border_example{-1, -1};
+  int border_triangle = -1;
   for (const auto& [e, uses] : edges) {
     if (uses.size() == 1) {
-      if (border++ == 0) border_example = e;
+      if (border++ == 0) border_example = e, border_triangle = uses[0].first;
     } else if (uses.size() > 2) {
-      throw SurfaceError("edge (" + std::to_string(e.first) + ", " + std::to_string(e.second) + ") is non-manifold: " +
-                         std::to_string(uses.size()) + " triangles share it");
+    {
+      Names m = names();
+      const std::string t = m.triangle(uses[0].first);
+      throw m.error("edge (" + std::to_string(e.first) + ", " + std::to_string(e.second) + ") is non-manifold: " +
+                    std::to_string(uses.size()) + " triangles share it, e.g. " + t);
+    }
     } else if (uses[0].second == uses[1].second) {
-      throw SurfaceError("triangles " + std::to_string(uses[0].first) + " and " + std::to_string(uses[1].first) +
-                         " are inconsistently oriented across edge (" + std::to_string(e.first) + ", " +
-                         std::to_string(e.second) + ")");
+    {
+      Names m = names();
+      const std::string a = m.triangle(uses[0].first), b = m.triangle(uses[1].first);
+      throw m.error(a + " and " + b + " are inconsistently oriented across edge (" + std::to_string(e.first) + ", " +
+                    std::to_string(e.second) + ")");
+    }
     }
   }
-  if (border > 0)
-    throw SurfaceError("the surface is not closed: " + std::to_string(border) + " border edges, e.g. (" +
-                       std::to_string(border_example.first) + ", " + std::to_string(border_example.second) + ")");
+  if (border > 0) {
+    Names m = names();
+    const std::string t = m.triangle(border_triangle);
+    throw m.error("the surface is not closed: " + std::to_string(border) + " border edges, e.g. (" +
+                  std::to_string(border_example.first) + ", " + std::to_string(border_example.second) + ") of " + t);
+  }
   // Vertex manifoldness: the triangles around each vertex form one fan (connected through the
   // edges at that vertex).
   std::vector<std::vector<int>> around(n);
@@ -132,9 +190,11 @@ void check_combinatorics(const Surface& s) {
       }
     int fans = 0;
     for (size_t i = 0; i < fs.size(); ++i) fans += find(parent, static_cast<int>(i)) == static_cast<int>(i);
-    if (fans != 1)
-      throw SurfaceError("vertex " + std::to_string(v) + " is non-manifold: " + std::to_string(fans) +
-                         " fans of triangles meet there");
+    if (fans != 1) {
+      Names m = names();
+      const std::string what = m.element("vertex", v, lines ? &lines->point_lines : nullptr);
+      throw m.error(what + " is non-manifold: " + std::to_string(fans) + " fans of triangles meet there");
+    }
   }
 }
 
@@ -149,7 +209,8 @@ class OffReader {
  public:
   OffReader(const std::string& path, const std::string& text) : path_(path), text_(text) {}
 
-  void read(std::vector<Vec3<double>>& points, std::vector<Triangle>& triangles) {
+  void read(std::vector<Vec3<double>>& points, std::vector<Triangle>& triangles, SourceLines& lines) {
+    lines.path = path_;
     if (!next_line()) fail(1, "empty file, expected 'OFF'");
     // COFF (a colour on each vertex line: r g b [a], numbers, ignored) is common in CGAL's own
     // demo data (cactus.off, dino.off); the other variants are refused by name.
@@ -184,6 +245,7 @@ class OffReader {
         fail(line_, "vertex " + std::to_string(i) + ": expected 3 coordinates and a colour (3 or 4 numbers), found " +
                         std::to_string(tok_.size()) + " fields");
       points.push_back({coordinate(tok_[0]), coordinate(tok_[1]), coordinate(tok_[2])});
+      lines.point_lines.push_back(line_);
       if (coloured) colour(3);  // checked, ignored
     }
     triangles.reserve(static_cast<size_t>(std::min(nf, lines_left)));
@@ -209,6 +271,7 @@ class OffReader {
       else
         for (size_t k = 4; k < tok_.size(); ++k) coordinate(tok_[k]);  // numbers, ignored
       triangles.push_back(t);
+      lines.triangle_lines.push_back(line_);
     }
     if (next_line()) fail(line_, "more than the header's " + std::to_string(nf) + " faces");
   }
@@ -523,8 +586,8 @@ class PlyGuard {
 
 }  // namespace
 
-Surface check_surface(Surface s) {
-  check_combinatorics(s);
+Surface check_surface(Surface s, const SourceLines* lines) {
+  check_combinatorics(s, lines);
   SM sm = to_surface_mesh(s);
   if (num_faces(sm) != s.triangles.size()) throw SurfaceError("the triangles do not form a polygon mesh");
   std::vector<std::pair<SM::Face_index, SM::Face_index>> pairs;
@@ -532,8 +595,10 @@ Surface check_surface(Surface s) {
   if (!pairs.empty()) {
     const int f = static_cast<int>(std::min(pairs[0].first, pairs[0].second));
     const int g = static_cast<int>(std::max(pairs[0].first, pairs[0].second));
-    throw SurfaceError("the surface intersects itself: " + std::to_string(pairs.size()) +
-                       " pairs of triangles, e.g. triangles " + std::to_string(f) + " and " + std::to_string(g));
+    Names m{lines};
+    const std::string a = m.triangle(f), b = m.triangle(g);
+    throw m.error("the surface intersects itself: " + std::to_string(pairs.size()) + " pairs of triangles, e.g. " +
+                  a + " and " + b);
   }
   bool flipped = false;
   if (!PMP::does_bound_a_volume(sm)) {
@@ -569,8 +634,9 @@ Surface read_surface(const std::string& path) {
     text << in.rdbuf();
     if (in.bad()) throw SurfaceError("cannot read surface file '" + path + "'");
     const std::string content = text.str();
-    OffReader(path, content).read(s.points, s.triangles);
-    return check_surface(std::move(s));
+    SourceLines lines;
+    OffReader(path, content).read(s.points, s.triangles, lines);
+    return check_surface(std::move(s), &lines);
   }
   if (ext == "ply") {
     std::ifstream in(path, std::ios::binary);

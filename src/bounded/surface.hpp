@@ -42,9 +42,18 @@ struct Surface {
 /// the other variants (NOFF, 4OFF, ...) are rejected.  Its errors name the line: "<path>:<line>: <problem>".
 Surface read_surface(const std::string& path);
 
+/// Where a surface's points and triangles were read (the kit's OFF reader knows each one's
+/// line): the shape checks' errors then name the line, "<path>:<line>: <problem>", as the
+/// reader's own errors do.
+struct SourceLines {
+  std::string path;
+  std::vector<long> point_lines, triangle_lines;  ///< 1-based line of each point / triangle
+};
+
 /// The same checks on a surface in memory (e.g. after protection splits).  Returns the
-/// surface, flipped to the outward orientation if all its faces were inward.
-Surface check_surface(Surface s);
+/// surface, flipped to the outward orientation if all its faces were inward.  With `lines`,
+/// an error naming a point or a triangle names its line too.
+Surface check_surface(Surface s, const SourceLines* lines = nullptr);
 
 /// 6 times the enclosed volume, exactly: sum over the oriented triangles of det(a, b, c).
 Exact six_volume(const Surface& s);

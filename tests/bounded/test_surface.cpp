@@ -117,6 +117,17 @@ TEST_CASE("bounded: the kit's OFF reader accepts plain OFF and names the line of
   CHECK(off_error("OFF\n4 4 0\n0 0 0\n1 0 nan\n") == "4: not a decimal number: 'nan'");
   CHECK(off_error("OFF\n4 4 0\n0 0 0\n1 0 0x1p3\n") == "4: not a decimal number: '0x1p3'");
   CHECK(off_error("OFF\n4 4 0\n0 0 0\n1 0 1e999\n") == "4: the number '1e999' is outside the range of doubles");
+  // The shape checks name the line of the point or triangle at fault too (issue 18).
+  CHECK(off_error("OFF\n4 4 0\n0 0 0\n1 0 0\n2 0 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n") ==
+        "7: triangle 0 is degenerate (its vertices are collinear)");
+  CHECK(off_error("OFF\n4 3 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n# faces\n3 0 2 1\n3 0 1 3\n3 1 2 3\n") ==
+        "8: the surface is not closed: 3 border edges, e.g. (0, 2) of triangle 0");
+  CHECK(off_error("OFF\n5 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n1 0 0\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n") ==
+        "4: point 1 and point 4 (line 7) coincide at (1, 0, 0)");
+  CHECK(off_error("OFF\n5 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n9 9 9\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n") ==
+        "7: point 4 is not a vertex of any triangle");
+  CHECK(off_error("OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 2 3\n") ==
+        "7: triangle 0 and triangle 3 (line 10) are inconsistently oriented across edge (0, 2)");
   // Underflow is rounding, not an error: a vertex one ulp below the plane z = 0 (issue 18).
   CHECK(off_error("OFF\n4 4 0\n0 0 -5e-324\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n") == "");
   CHECK(off_error("OFF\n4 4 0\n0 0 1e-400\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n") == "");
