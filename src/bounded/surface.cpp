@@ -83,16 +83,13 @@ struct Names {
 /// The combinatorial checks: indices, degenerate faces, closedness, edge manifoldness,
 /// orientation consistency, vertex manifoldness.  Throws SurfaceError (naming lines when known).
 void check_combinatorics(const Surface& s, const SourceLines* lines) {
-  const auto names = [&] { return Names{lines}; };
   const int n = static_cast<int>(s.points.size());
   if (s.triangles.empty()) throw SurfaceError("the surface has no triangles");
   for (int i = 0; i < n; ++i) {
     const auto& p = s.points[i];
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
-    {
-      Names m = names();
-      const std::string what = m.point(i) + " has a non-finite coordinate";
-      throw m.error(what);
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
+      Names m{lines};
+      throw m.error(m.point(i) + " has a non-finite coordinate");
     }
   }
   {  // duplicate points
@@ -101,9 +98,8 @@ void check_combinatorics(const Surface& s, const SourceLines* lines) {
     const auto key = [&](int i) { return std::make_tuple(s.points[i].x, s.points[i].y, s.points[i].z); };
     std::sort(order.begin(), order.end(), [&](int a, int b) { return key(a) < key(b); });
     for (int i = 1; i < n; ++i)
-      if (key(order[i]) == key(order[i - 1]))
-      {
-        Names m = names();
+      if (key(order[i]) == key(order[i - 1])) {
+        Names m{lines};  // a before b: the first named gives the line of the prefix
         const std::string a = m.point(std::min(order[i], order[i - 1]));
         const std::string b = m.point(std::max(order[i], order[i - 1]));
         throw m.error(a + " and " + b + " coincide at " + xyz(s.points[order[i]]));
@@ -114,9 +110,8 @@ void check_combinatorics(const Surface& s, const SourceLines* lines) {
     const auto& t = s.triangles[f];
     for (int v : t) {
       if (v < 0 || v >= n) {
-        Names m = names();
-        const std::string what = m.triangle(static_cast<long>(f)) + " has a vertex index out of range";
-        throw m.error(what);
+        Names m{lines};
+        throw m.error(m.triangle(static_cast<long>(f)) + " has a vertex index out of range");
       }
       used[v] = 1;
     }
@@ -124,18 +119,15 @@ void check_combinatorics(const Surface& s, const SourceLines* lines) {
     const auto& b = s.points[t[1]];
     const auto& c = s.points[t[2]];
     if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2] ||
-        CGAL::collinear(Point(a.x, a.y, a.z), Point(b.x, b.y, b.z), Point(c.x, c.y, c.z)))
-    {
-      Names m = names();
-      const std::string what = m.triangle(static_cast<long>(f)) + " is degenerate (its vertices are collinear)";
-      throw m.error(what);
+        CGAL::collinear(Point(a.x, a.y, a.z), Point(b.x, b.y, b.z), Point(c.x, c.y, c.z))) {
+      Names m{lines};
+      throw m.error(m.triangle(static_cast<long>(f)) + " is degenerate (its vertices are collinear)");
     }
   }
   for (int i = 0; i < n; ++i)
     if (!used[i]) {
-      Names m = names();
-      const std::string what = m.point(i) + " is not a vertex of any triangle";
-      throw m.error(what);
+      Names m{lines};
+      throw m.error(m.point(i) + " is not a vertex of any triangle");
     }
   // Each undirected edge must be used by exactly two triangles, in opposite directions.
   std::map<std::pair<int, int>, std::vector<std::pair<int, bool>>> edges;  // (min,max) -> (face, forward)
@@ -151,23 +143,20 @@ void check_combinatorics(const Surface& s, const SourceLines* lines) {
     if (uses.size() == 1) {
       if (border++ == 0) border_example = e, border_triangle = uses[0].first;
     } else if (uses.size() > 2) {
-    {
-      Names m = names();
+      Names m{lines};
       const std::string t = m.triangle(uses[0].first);
       throw m.error("edge (" + std::to_string(e.first) + ", " + std::to_string(e.second) + ") is non-manifold: " +
                     std::to_string(uses.size()) + " triangles share it, e.g. " + t);
-    }
     } else if (uses[0].second == uses[1].second) {
-    {
-      Names m = names();
-      const std::string a = m.triangle(uses[0].first), b = m.triangle(uses[1].first);
+      Names m{lines};
+      const std::string a = m.triangle(uses[0].first);
+      const std::string b = m.triangle(uses[1].first);
       throw m.error(a + " and " + b + " are inconsistently oriented across edge (" + std::to_string(e.first) + ", " +
                     std::to_string(e.second) + ")");
     }
-    }
   }
   if (border > 0) {
-    Names m = names();
+    Names m{lines};
     const std::string t = m.triangle(border_triangle);
     throw m.error("the surface is not closed: " + std::to_string(border) + " border edges, e.g. (" +
                   std::to_string(border_example.first) + ", " + std::to_string(border_example.second) + ") of " + t);
@@ -191,9 +180,9 @@ void check_combinatorics(const Surface& s, const SourceLines* lines) {
     int fans = 0;
     for (size_t i = 0; i < fs.size(); ++i) fans += find(parent, static_cast<int>(i)) == static_cast<int>(i);
     if (fans != 1) {
-      Names m = names();
-      const std::string what = m.element("vertex", v, lines ? &lines->point_lines : nullptr);
-      throw m.error(what + " is non-manifold: " + std::to_string(fans) + " fans of triangles meet there");
+      Names m{lines};
+      throw m.error(m.element("vertex", v, lines ? &lines->point_lines : nullptr) + " is non-manifold: " +
+                    std::to_string(fans) + " fans of triangles meet there");
     }
   }
 }
@@ -596,7 +585,8 @@ Surface check_surface(Surface s, const SourceLines* lines) {
     const int f = static_cast<int>(std::min(pairs[0].first, pairs[0].second));
     const int g = static_cast<int>(std::max(pairs[0].first, pairs[0].second));
     Names m{lines};
-    const std::string a = m.triangle(f), b = m.triangle(g);
+    const std::string a = m.triangle(f);
+    const std::string b = m.triangle(g);
     throw m.error("the surface intersects itself: " + std::to_string(pairs.size()) + " pairs of triangles, e.g. " +
                   a + " and " + b);
   }
