@@ -153,7 +153,9 @@ PipelineResult run_pipeline(const Surface& input, const PipelineOptions& o) {
   auto t0 = std::chrono::steady_clock::now();
   r.boundary = input;
   const size_t cap = o.max_splits > 0 ? o.max_splits : 10 * input.triangles.size() + 1000;
-  r.protection = protect(r.boundary, cap, delaunay_missing_faces, o.progress, o.protecting);
+  r.protection = o.protection == ProtectionRule::refinement
+                     ? protect_by_refinement(r.boundary, cap, delaunay_missing_faces, o.progress)
+                     : protect(r.boundary, cap, delaunay_missing_faces, o.progress, o.protecting);
   say(r.protection.summary());
   if (r.protection.unprotected > 0) throw SurfaceError(r.protection.summary());
   r.B = surface_row(r.boundary);

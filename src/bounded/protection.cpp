@@ -13,6 +13,8 @@
 #include <optional>
 #include <set>
 #include <sstream>
+#include <unordered_map>
+#include <limits>
 
 namespace sliverkit::bounded {
 namespace {
@@ -285,6 +287,13 @@ ProtectingSphere parse_protecting_sphere(const std::string& s) {
 }
 const char* to_string(ProtectingSphere p) { return p == ProtectingSphere::pencil ? "pencil" : "equator"; }
 
+ProtectionRule parse_protection_rule(const std::string& s) {
+  if (s == "bisection") return ProtectionRule::bisection;
+  if (s == "refinement") return ProtectionRule::refinement;
+  throw std::invalid_argument("protection must be bisection or refinement, not '" + s + "'");
+}
+const char* to_string(ProtectionRule r) { return r == ProtectionRule::refinement ? "refinement" : "bisection"; }
+
 Sphere<Exact> equator_sphere(const std::vector<Vec3<double>>& points, const Triangle& t) {
   return geometry::circumcircle(exact(points[t[0]]), exact(points[t[1]]), exact(points[t[2]])).value();
 }
@@ -534,10 +543,16 @@ size_t coplanar_delaunay_flips(Surface& s) {
 std::string ProtectionReport::summary() const {
   std::ostringstream os;
   os << "protection: " << initial_unprotected << " of " << initial_triangles
-     << " boundary triangles had a vertex in their equator sphere; " << splits << " edge splits in " << rounds
-     << " rounds";
-  if (planar_flips > 0) os << "; " << planar_flips << " coplanar edges flipped to Delaunay";
-  if (flips > 0) os << "; " << flips << " coplanar edges flipped to the Delaunay triangulation's tie breaking";
+     << " boundary triangles had a vertex in their equator sphere; ";
+  if (rule == ProtectionRule::refinement) {
+    os << "refinement of " << facets << " facets: " << splits << " subsegment splits and " << facet_points
+       << " facet points in " << rounds << " rounds";
+    if (planar_flips + flips > 0) os << "; " << planar_flips + flips << " edges flipped inside facets";
+  } else {
+    os << splits << " edge splits in " << rounds << " rounds";
+    if (planar_flips > 0) os << "; " << planar_flips << " coplanar edges flipped to Delaunay";
+    if (flips > 0) os << "; " << flips << " coplanar edges flipped to the Delaunay triangulation's tie breaking";
+  }
   if (kind == ProtectingSphere::pencil && pencil_protected > 0)
     os << "; " << pencil_protected << " triangles protected by a pencil sphere (their equator sphere holds a vertex)";
   if (unprotected == 0) {
@@ -548,7 +563,9 @@ std::string ProtectionReport::summary() const {
        << example_triangle << ")" << (capped ? ", split cap reached" : "");
   } else {
     os << "; " << unprotected << " triangles still unprotected (e.g. triangle " << example_triangle << " and vertex "
-       << example_vertex << ")" << (capped ? ", split cap reached: sharp input angles can defeat bisection" : "");
+       << example_vertex << ")" << (capped ? (rule == ProtectionRule::refinement ? ", vertex cap reached: sharp input angles can defeat refinement"
+                                                         : ", split cap reached: sharp input angles can defeat bisection")
+                  : "");
   }
   return os.str();
 }
@@ -700,6 +717,439 @@ ProtectionReport protect(Surface& s, size_t max_splits, const MissingFaces& miss
     s.triangles = std::move(next);
   }
   if (r.splits > 0 || r.flips > 0 || r.planar_flips > 0) {
+    const bool reoriented = s.reoriented;
+    s = check_surface(std::move(s));
+    s.reoriented = reoriented;
+  }
+  return r;
+}
+
+namespace {
+
+/// Filtered exact sign of ((q - p) x (r - p)) . n: r's side of line pq seen along n.
+Sign side_along(const Vec3<double>& p, const Vec3<double>& q, const Vec3<double>& r, const Vec3<double>& n) {
+  {
+    CGAL::Protect_FPU_rounding<true> upward;
+    const auto iv = [](const Vec3<double>& a) { return Vec3<FastInterval>{FastInterval(a.x), FastInterval(a.y), FastInterval(a.z)}; };
+    const Vec3<FastInterval> P = iv(p);
+    const FastInterval o = dot(cross(iv(q) - P, iv(r) - P), iv(n));
+    const Sign fs = sign_of(o);
+    if (fs != Sign::uncertain) return fs;
+  }
+  const Vec3<Exact> P = exact(p);
+  return sign_of(Exact(dot(cross(exact(q) - P, exact(r) - P), exact(n))));
+}
+
+/// Filtered exact: x strictly inside the diametral sphere of ab ((a - x) . (b - x) < 0).
+bool encroaches(const Vec3<double>& a, const Vec3<double>& b, const Vec3<double>& x) {
+  {
+    CGAL::Protect_FPU_rounding<true> upward;
+    const auto d = [&](const Vec3<double>& p) {
+      return Vec3<FastInterval>{FastInterval(p.x) - x.x, FastInterval(p.y) - x.y, FastInterval(p.z) - x.z};
+    };
+    const Sign fs = sign_of(FastInterval(dot(d(a), d(b))));
+    if (fs != Sign::uncertain) return fs == Sign::negative;
+  }
+  const Vec3<Exact> X = exact(x);
+  return sign_of(Exact(dot(exact(a) - X, exact(b) - X))) == Sign::negative;
+}
+
+std::uint64_t edge_key(int a, int b) {
+  const auto lo = static_cast<std::uint64_t>(std::min(a, b)), hi = static_cast<std::uint64_t>(std::max(a, b));
+  return lo << 32 | hi;
+}
+
+/// The surface during protection by refinement: its triangles with their facet (a maximal
+/// edge-connected set of exactly coplanar, equally oriented input triangles) and the edge ->
+/// triangles map, updated by each operation.  An edge between two facets is a subsegment (a
+/// piece of an input edge where the surface bends); subsegments are split, never flipped, so
+/// the union of each facet's triangles stays the input facet (up to the rounding of new points).
+class FacetMesh {
+ public:
+  explicit FacetMesh(Surface& s) : s_(s) {
+    facet_.assign(s.triangles.size(), -1);
+    for (size_t t = 0; t < s.triangles.size(); ++t) attach(static_cast<int>(t));
+    // Facets: union of neighbours that are exactly coplanar with the same orientation.
+    std::vector<int> parent(s.triangles.size());
+    for (size_t t = 0; t < parent.size(); ++t) parent[t] = static_cast<int>(t);
+    const auto find = [&](int x) {
+      while (parent[x] != x) x = parent[x] = parent[parent[x]];
+      return x;
+    };
+    for (const auto& [k, tu] : edges_) {
+      if (tu[0] < 0 || tu[1] < 0) continue;
+      const Triangle& t = s.triangles[tu[0]];
+      const int d = apex(tu[1], static_cast<int>(k >> 32), static_cast<int>(k & 0xffffffffu));
+      const auto& P = s.points;
+      if (!maybe_coplanar(P[t[0]], P[t[1]], P[t[2]], P[d])) continue;
+      const Vec3<Exact> A = exact(P[t[0]]);
+      const Vec3<Exact> n = cross(exact(P[t[1]]) - A, exact(P[t[2]]) - A);
+      if (sign_of(Exact(dot(n, exact(P[d]) - A))) != Sign::zero) continue;
+      const Triangle& u = s.triangles[tu[1]];
+      const Vec3<Exact> B = exact(P[u[0]]);
+      const Vec3<Exact> m = cross(exact(P[u[1]]) - B, exact(P[u[2]]) - B);
+      if (sign_of(Exact(dot(n, m))) != Sign::positive) continue;  // folded back: two facets
+      parent[find(tu[0])] = find(tu[1]);
+    }
+    for (size_t t = 0; t < parent.size(); ++t) {
+      const int root = find(static_cast<int>(t));
+      if (facet_[root] < 0) {
+        facet_[root] = static_cast<int>(normal_.size());
+        const Triangle& r = s.triangles[root];
+        normal_.push_back(cross(s.points[r[1]] - s.points[r[0]], s.points[r[2]] - s.points[r[0]]));
+      }
+      facet_[t] = facet_[root];
+    }
+  }
+  size_t facets() const { return normal_.size(); }
+  int facet(int t) const { return facet_[t]; }
+  const Vec3<double>& normal(int f) const { return normal_[f]; }
+
+  /// The triangle across edge ab from t, or -1.
+  int across(int t, int a, int b) const {
+    const auto it = edges_.find(edge_key(a, b));
+    if (it == edges_.end()) return -1;
+    return it->second[0] == t ? it->second[1] : it->second[0];
+  }
+  bool has_edge(int a, int b) const { return edges_.count(edge_key(a, b)) > 0; }
+  /// The triangles on edge ab (-1: none).
+  std::array<int, 2> faces(int a, int b) const {
+    const auto it = edges_.find(edge_key(a, b));
+    return it == edges_.end() ? std::array<int, 2>{-1, -1} : it->second;
+  }
+  /// An edge between two facets (a subsegment).
+  bool is_segment(int a, int b) const {
+    const auto it = edges_.find(edge_key(a, b));
+    return it != edges_.end() && it->second[0] >= 0 && it->second[1] >= 0 &&
+           facet_[it->second[0]] != facet_[it->second[1]];
+  }
+  int apex(int t, int a, int b) const {
+    for (int v : s_.triangles[t])
+      if (v != a && v != b) return v;
+    return -1;
+  }
+  /// The subsegments, as (a, b) with a < b, in canonical order.
+  std::vector<std::pair<int, int>> segments() const {
+    std::vector<std::pair<int, int>> out;
+    for (const auto& [k, tu] : edges_)
+      if (tu[0] >= 0 && tu[1] >= 0 && facet_[tu[0]] != facet_[tu[1]])
+        out.push_back({static_cast<int>(k >> 32), static_cast<int>(k & 0xffffffffu)});
+    std::sort(out.begin(), out.end());
+    return out;
+  }
+
+  /// Splits edge ab at the new vertex m (each incident triangle into two), then restores the
+  /// Delaunay property inside the facets around it.
+  void split_edge(int a, int b, int m) {
+    const auto it = edges_.find(edge_key(a, b));
+    const std::array<int, 2> tu = it->second;
+    std::vector<std::pair<int, int>> outer;
+    for (int t : tu) {
+      if (t < 0) continue;
+      const Triangle tri = s_.triangles[t];
+      int k = 0;
+      while (!((tri[k] == a && tri[(k + 1) % 3] == b) || (tri[k] == b && tri[(k + 1) % 3] == a))) ++k;
+      const int x = tri[k], y = tri[(k + 1) % 3], c = tri[(k + 2) % 3];
+      detach(t);
+      s_.triangles[t] = {x, m, c};
+      attach(t);
+      const int n = add({m, y, c}, facet_[t]);
+      (void)n;
+      outer.push_back({y, c});
+      outer.push_back({c, x});
+    }
+    for (const auto& [p, q] : outer) legalize(p, q);
+  }
+
+  /// Inserts the new vertex m strictly inside triangle t (into three), then Lawson's flips.
+  void insert_in(int t, int m) {
+    const Triangle tri = s_.triangles[t];
+    detach(t);
+    s_.triangles[t] = {tri[0], tri[1], m};
+    attach(t);
+    add({tri[1], tri[2], m}, facet_[t]);
+    add({tri[2], tri[0], m}, facet_[t]);
+    legalize(tri[0], tri[1]);
+    legalize(tri[1], tri[2]);
+    legalize(tri[2], tri[0]);
+  }
+
+  /// Lawson's flips from edge ab: an edge inside a facet whose quadrilateral is strictly convex
+  /// (seen along the facet's normal) and whose one apex is strictly inside the other
+  /// triangle's equator sphere is flipped, and the quadrilateral's sides are examined in turn.
+  /// Exact decisions; `flips_left` bounds the work (near-coplanar points, whose equator test
+  /// is not exactly the planar incircle test, could otherwise cycle).
+  void legalize(int a0, int b0) {
+    std::vector<std::pair<int, int>> stack{{a0, b0}};
+    while (!stack.empty() && flips_left_ > 0) {
+      const auto [a, b] = stack.back();
+      stack.pop_back();
+      const auto it = edges_.find(edge_key(a, b));
+      if (it == edges_.end() || it->second[0] < 0 || it->second[1] < 0) continue;
+      const int t = it->second[0], u = it->second[1];
+      if (facet_[t] != facet_[u]) continue;  // a subsegment: never flipped
+      const Vec3<double>& n = normal_[facet_[t]];
+      // orient so that t = (p, q, c), u = (q, p, d)
+      const Triangle& tr = s_.triangles[t];
+      int k = 0;
+      while (!((tr[k] == a && tr[(k + 1) % 3] == b) || (tr[k] == b && tr[(k + 1) % 3] == a))) ++k;
+      const int p = tr[k], q = tr[(k + 1) % 3], c = tr[(k + 2) % 3];
+      const int d = apex(u, a, b);
+      if (d < 0 || has_edge(c, d)) continue;
+      const auto& P = s_.points;
+      if (power_sign(filtered_equator(P, tr), P[d]) != Sign::negative) continue;  // locally Delaunay
+      if (side_along(P[p], P[q], P[c], n) != Sign::positive || side_along(P[p], P[q], P[d], n) != Sign::negative) continue;
+      const Sign sp = side_along(P[c], P[d], P[p], n), sq = side_along(P[c], P[d], P[q], n);
+      if (sp == Sign::zero || sq == Sign::zero || sp == sq) continue;  // not strictly convex
+      detach(t);
+      detach(u);
+      s_.triangles[t] = {c, p, d};
+      s_.triangles[u] = {d, q, c};
+      attach(t);
+      attach(u);
+      --flips_left_;
+      ++flips_;
+      stack.push_back({p, d});
+      stack.push_back({d, q});
+      stack.push_back({q, c});
+      stack.push_back({c, p});
+    }
+  }
+  size_t flips() const { return flips_; }
+  void set_flip_budget(size_t n) { flips_left_ = n; }
+
+  /// Where point x lies in facet f, walking from triangle t across the facet's edges (orientation
+  /// along the facet's normal, exact): inside a triangle, on an edge, or beyond a subsegment
+  /// (the walk would leave the facet there).  Nothing: the walk did not settle.
+  struct Location {
+    enum Kind { inside, on_edge, beyond } kind;
+    int triangle = -1, a = -1, b = -1;
+  };
+  std::optional<Location> locate(int t, const Vec3<double>& x) const {
+    const int f = facet_[t];
+    const Vec3<double>& n = normal_[f];
+    const size_t limit = 64 + 4 * s_.triangles.size();
+    for (size_t step = 0; step < limit; ++step) {
+      const Triangle& tr = s_.triangles[t];
+      int zero = -1;
+      bool moved = false;
+      for (int j = 0; j < 3 && !moved; ++j) {
+        const int k = static_cast<int>((j + step) % 3);
+        const int a = tr[k], b = tr[(k + 1) % 3];
+        const Sign o = side_along(s_.points[a], s_.points[b], x, n);
+        if (o == Sign::negative) {
+          const int u = across(t, a, b);
+          if (u < 0 || facet_[u] != f) return Location{Location::beyond, t, a, b};
+          t = u;
+          moved = true;
+        } else if (o == Sign::zero) {
+          zero = k;
+        }
+      }
+      if (moved) continue;
+      if (zero >= 0) return Location{Location::on_edge, t, tr[zero], tr[(zero + 1) % 3]};
+      return Location{Location::inside, t, -1, -1};
+    }
+    return std::nullopt;
+  }
+
+ private:
+  Surface& s_;
+  std::vector<int> facet_;
+  std::vector<Vec3<double>> normal_;
+  std::unordered_map<std::uint64_t, std::array<int, 2>> edges_;
+  size_t flips_left_ = 0, flips_ = 0;
+
+  int add(const Triangle& tri, int facet) {
+    const int t = static_cast<int>(s_.triangles.size());
+    s_.triangles.push_back(tri);
+    facet_.push_back(facet);
+    attach(t);
+    return t;
+  }
+  void attach(int t) {
+    const Triangle& tr = s_.triangles[t];
+    for (int k = 0; k < 3; ++k) {
+      auto [it, fresh] = edges_.try_emplace(edge_key(tr[k], tr[(k + 1) % 3]), std::array<int, 2>{-1, -1});
+      (it->second[0] < 0 ? it->second[0] : it->second[1]) = t;
+    }
+  }
+  void detach(int t) {
+    const Triangle& tr = s_.triangles[t];
+    for (int k = 0; k < 3; ++k) {
+      auto it = edges_.find(edge_key(tr[k], tr[(k + 1) % 3]));
+      if (it == edges_.end()) continue;
+      if (it->second[0] == t) it->second[0] = -1;
+      else if (it->second[1] == t) it->second[1] = -1;
+      if (it->second[0] < 0) std::swap(it->second[0], it->second[1]);
+      if (it->second[0] < 0) edges_.erase(it);
+    }
+  }
+};
+
+/// The double nearest the midpoint of ab, if it makes two proper triangles with every apex
+/// across ab (it fails for an edge a few ulps long: refinement has reached its end).
+std::optional<Vec3<double>> proper_midpoint(const Surface& s, const FacetMesh& fm, int a, int b, size_t input_vertices) {
+  const auto& A = s.points[a];
+  const auto& B = s.points[b];
+  Vec3<double> m{(A.x + B.x) / 2, (A.y + B.y) / 2, (A.z + B.z) / 2};
+  // Concentric shells (Ruppert 1995; Shewchuk): a subsegment with exactly one input vertex is
+  // split at the power of two (of the input's unit) nearest half its length from that vertex,
+  // so that subsegments meeting at a small input angle are split at equal distances and stop
+  // encroaching each other.
+  const bool ia = static_cast<size_t>(a) < input_vertices, ib = static_cast<size_t>(b) < input_vertices;
+  if (ia != ib) {
+    const Vec3<double>& O = ia ? A : B;
+    const Vec3<double>& X = ia ? B : A;
+    const double len = std::sqrt(squared_norm(X - O));
+    const double shell = std::exp2(std::round(std::log2(len / 2)));
+    const double f = shell / len;
+    if (f > 0.25 && f < 0.75) m = {O.x + (X.x - O.x) * f, O.y + (X.y - O.y) * f, O.z + (X.z - O.z) * f};
+  }
+  if (m == A || m == B) return std::nullopt;
+  const auto proper = [&](const Vec3<double>& p, const Vec3<double>& q, const Vec3<double>& o) {
+    return squared_norm(cross(exact(q) - exact(p), exact(o) - exact(p))) != 0;
+  };
+  for (int t : fm.faces(a, b)) {
+    if (t < 0) continue;
+    const int c = fm.apex(t, a, b);
+    if (!proper(A, m, s.points[c]) || !proper(m, B, s.points[c])) return std::nullopt;
+  }
+  return m;
+}
+
+}  // namespace
+
+ProtectionReport protect_by_refinement(Surface& s, size_t max_points, const MissingFaces& missing_faces,
+                                       const std::function<void(const std::string&)>& progress) {
+  ProtectionReport r;
+  r.rule = ProtectionRule::refinement;
+  r.initial_vertices = s.points.size();
+  r.initial_triangles = s.triangles.size();
+  FacetMesh fm(s);
+  r.facets = fm.facets();
+  fm.set_flip_budget(std::numeric_limits<size_t>::max());
+  // The facets' triangulations made Delaunay first (Lawson: no vertex added).
+  for (size_t t = 0; t < s.triangles.size(); ++t) {
+    const Triangle tr = s.triangles[t];
+    for (int k = 0; k < 3; ++k) fm.legalize(tr[k], tr[(k + 1) % 3]);
+  }
+  r.planar_flips = fm.flips();
+  const auto added = [&] { return r.splits + r.facet_points; };
+  // Every vertex's coordinates: a new point equal to an existing vertex is not placed.
+  std::set<std::array<double, 3>> at;
+  for (const auto& p : s.points) at.insert({p.x, p.y, p.z});
+  const auto taken = [&](const Vec3<double>& x) { return at.count({x.x, x.y, x.z}) > 0; };
+  const auto new_vertex = [&](const Vec3<double>& x) {
+    at.insert({x.x, x.y, x.z});
+    s.points.push_back(x);
+    if (s.points.size() % 256 == 0)  // the memory budget, as the surface grows
+      resources::check_memory("protection", s.points.size(), resources::PeakPerVertex::bounded_mesh);
+    return static_cast<int>(s.points.size()) - 1;
+  };
+  // A split of subsegment ab at its midpoint; false when the midpoint is no proper split.
+  const auto split = [&](int a, int b) {
+    if (!fm.has_edge(a, b)) return true;  // already split this round
+    const auto m = proper_midpoint(s, fm, a, b, r.initial_vertices);
+    if (!m || taken(*m)) return false;
+    fm.set_flip_budget(16 * s.triangles.size() + 1024);
+    fm.split_edge(a, b, new_vertex(*m));
+    ++r.splits;
+    return true;
+  };
+  for (;;) {
+    const BoxGrid pg = point_grid(s.points);
+    const auto segs = fm.segments();
+    std::vector<std::pair<int, int>> bad = unprotected_in(s.points, pg, s.triangles);
+    if (r.rounds == 0) r.initial_unprotected = bad.size();
+    if (bad.empty() && missing_faces) {
+      for (int t : missing_faces(s)) bad.push_back({t, -1});
+      r.missing_faces = bad.size();
+    }
+    r.unprotected = bad.size();
+    if (progress)
+      progress("protection round " + std::to_string(r.rounds + 1) + ": " + std::to_string(bad.size()) +
+               " triangles offend, " + std::to_string(added()) + " vertices added so far");
+    if (bad.empty()) break;
+    r.example_triangle = bad[0].first, r.example_vertex = bad[0].second;
+    if (added() >= max_points || r.capped) {
+      r.capped = true;
+      break;
+    }
+    ++r.rounds;
+    // An offending triangle gets its circumcentre (the centre of its equator sphere),
+    // unless that point lies beyond its facet or encroaches a subsegment: then the subsegment
+    // is split instead (Shewchuk, Tetrahedral mesh generation by Delaunay refinement, 1998).
+    BoxGrid seg_grid(spacing(s.points));
+    for (size_t i = 0; i < segs.size(); ++i) {
+      const auto& A = s.points[segs[i].first];
+      const auto& B = s.points[segs[i].second];
+      const Vec3<double> mid{(A.x + B.x) / 2, (A.y + B.y) / 2, (A.z + B.z) / 2};
+      seg_grid.insert(static_cast<int>(i), around(mid, std::sqrt(squared_norm(A - B)) / 2 * (1 + 1e-9) + 1e-300));
+    }
+    struct Target {
+      int triangle;
+      Triangle corners;
+      Vec3<double> centre;
+    };
+    std::vector<Target> targets;
+    for (const auto& [t, q] : bad) {
+      (void)q;
+      const FilteredSphere f = filtered_equator(s.points, s.triangles[t]);
+      targets.push_back({t, s.triangles[t], f.centre});
+    }
+    size_t progress_made = 0;
+    for (const Target& g : targets) {
+      if (added() >= max_points) break;
+      if (s.triangles[g.triangle] != g.corners) continue;  // changed this round: next round
+      const auto loc = fm.locate(g.triangle, g.centre);
+      const Triangle tr = g.corners;
+      const auto longest = [&] {
+        int k = 0;
+        for (int j = 1; j < 3; ++j)
+          if (squared_norm(s.points[tr[j]] - s.points[tr[(j + 1) % 3]]) >
+              squared_norm(s.points[tr[k]] - s.points[tr[(k + 1) % 3]]))
+            k = j;
+        return std::pair<int, int>{tr[k], tr[(k + 1) % 3]};
+      };
+      if (!loc) {
+        const auto [a, b] = longest();
+        progress_made += split(a, b) ? 1 : 0;
+        continue;
+      }
+      if (loc->kind == FacetMesh::Location::beyond) {
+        progress_made += split(loc->a, loc->b) ? 1 : 0;
+        continue;
+      }
+      // Subsegments the circumcentre encroaches (still present) are split instead.
+      std::vector<std::pair<int, int>> hit;
+      seg_grid.query(Box{g.centre, g.centre}, [&](int i) {
+        const auto [a, b] = segs[i];
+        if (fm.is_segment(a, b) && encroaches(s.points[a], s.points[b], g.centre)) hit.push_back(segs[i]);
+      });
+      if (!hit.empty()) {
+        std::sort(hit.begin(), hit.end());
+        for (const auto& [a, b] : hit) progress_made += split(a, b) ? 1 : 0;
+        continue;
+      }
+      if (taken(g.centre)) continue;
+      fm.set_flip_budget(16 * s.triangles.size() + 1024);
+      if (loc->kind == FacetMesh::Location::on_edge) {
+        if (fm.is_segment(loc->a, loc->b)) {
+          progress_made += split(loc->a, loc->b) ? 1 : 0;
+          continue;
+        }
+        fm.split_edge(loc->a, loc->b, new_vertex(g.centre));
+      } else {
+        fm.insert_in(loc->triangle, new_vertex(g.centre));
+      }
+      ++r.facet_points;
+      ++progress_made;
+    }
+    if (progress_made == 0) r.capped = true;  // nothing could be placed: refinement has reached its end
+  }
+  r.flips = fm.flips() - r.planar_flips;
+  if (added() > 0 || fm.flips() > 0) {
     const bool reoriented = s.reoriented;
     s = check_surface(std::move(s));
     s.reoriented = reoriented;

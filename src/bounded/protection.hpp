@@ -115,7 +115,18 @@ class EquatorSpheres {
 std::vector<std::pair<int, int>> unprotected_triangles(const std::vector<Vec3<double>>& points,
                                                        const std::vector<Triangle>& triangles);
 
+/// How protection makes the boundary triangles Delaunay faces (issue 16).
+///  - bisection: edge splits at midpoints only (each input triangle keeps a bisection
+///    structure); the experimental paper's setting, the kit's data sets' published tables.
+///  - refinement: Delaunay refinement of the surface's facets (protect_by_refinement).
+enum class ProtectionRule { bisection, refinement };
+ProtectionRule parse_protection_rule(const std::string& s);
+const char* to_string(ProtectionRule r);
+
 struct ProtectionReport {
+  ProtectionRule rule = ProtectionRule::bisection;
+  size_t facets = 0;        ///< refinement: maximal coplanar regions of the input
+  size_t facet_points = 0;  ///< refinement: circumcentres inserted inside facets
   size_t initial_vertices = 0, initial_triangles = 0;
   size_t initial_unprotected = 0;
   ProtectingSphere kind = ProtectingSphere::equator;
@@ -153,6 +164,29 @@ using MissingFaces = std::function<std::vector<int>(const Surface&)>;
 ProtectionReport protect(Surface& s, size_t max_splits, const MissingFaces& missing_faces = {},
                          const std::function<void(const std::string&)>& progress = {},
                          ProtectingSphere kind = ProtectingSphere::equator);
+
+/// Protection by Delaunay refinement of the surface as a piecewise linear complex (issue 16;
+/// after Shewchuk, Tetrahedral mesh generation by Delaunay refinement, SoCG 1998, without the
+/// tetrahedron-quality rule).  Facets are the maximal edge-connected sets of exactly coplanar,
+/// equally oriented input triangles; subsegments are the pieces of the edges between facets.
+/// Each facet's triangles are kept Delaunay inside the facet by Lawson's flips (exact; a
+/// subsegment is never flipped, so every facet keeps its region and every new point lies on
+/// the input surface up to its rounding to doubles).  Per round, every boundary triangle with
+/// a vertex strictly inside its equator sphere (or, when there is none, left out of the
+/// Delaunay triangulation by a tie) gets its circumcentre, the centre of that sphere,
+/// inserted in its facet -- unless the circumcentre lies beyond the facet (the subsegment the
+/// walk towards it crosses is split) or strictly inside a subsegment's diametral sphere (those
+/// subsegments are split instead).  A subsegment is split at its midpoint, or, when exactly
+/// one of its ends is an input vertex, on the concentric shell (a power of two of the input's
+/// unit from that vertex) nearest its midpoint (Ruppert 1995): subsegments that meet at a
+/// small angle are then split at equal distances and stop encroaching each other.  No point
+/// equal to an existing vertex is placed.  Stops when every boundary triangle is a Delaunay
+/// face, or when `max_points` vertices were added or a round placed none (capped).  Not a
+/// termination guarantee: Delaunay refinement's argument needs the input's angles between
+/// adjacent facets and segments to be at least 90 degrees; below that (sharp creases, small
+/// angles between input edges) a cascade is stopped by the cap, and the report says so.
+ProtectionReport protect_by_refinement(Surface& s, size_t max_points, const MissingFaces& missing_faces = {},
+                                       const std::function<void(const std::string&)>& progress = {});
 
 /// Certifies, exactly, that each boundary triangle is a face of the regular triangulation of
 /// the weighted vertices: a sphere orthogonal to its three weighted vertices with positive

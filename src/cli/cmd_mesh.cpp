@@ -25,6 +25,7 @@ struct MeshCliOptions {
   size_t max_splits = 0, max_sinks = 2000000;
   bool json = false, quiet = false, no_figure = false, boundary_aware = false;
   std::string protecting = "equator";
+  std::string protection = "bisection";
 };
 
 int run_mesh(const MeshCliOptions& o) {
@@ -39,6 +40,7 @@ int run_mesh(const MeshCliOptions& o) {
   po.seed = o.seed;
   po.max_splits = o.max_splits;
   po.protecting = named_option(bounded::parse_protecting_sphere, o.protecting);
+  po.protection = named_option(bounded::parse_protection_rule, o.protection);
   po.max_insertions = o.max_sinks;
   po.keep_cells = true;
   po.boundary_aware = o.boundary_aware;
@@ -67,10 +69,14 @@ void declare_options(CLI::App& sub, MeshCliOptions& o) {
   add_criterion_option(sub, o.criterion, "X: ");
   add_order_and_check_options(sub, o.order, o.check, "X: ");
   sub.add_option("--seed", o.seed, "seed of the random order")->capture_default_str();
-  sub.add_option("--max-splits", o.max_splits, "protection: cap on edge splits (0: 10 x the input's triangles + 1000)")->capture_default_str();
+  sub.add_option("--max-splits", o.max_splits, "protection: cap on added boundary vertices (0: 10 x the input's triangles + 1000)")->capture_default_str();
   sub.add_option("--protecting-sphere", o.protecting,
                  "protection: equator (the paper: split a triangle whose equator sphere holds a vertex) | pencil "
                  "(issue 16: split only a triangle with no empty sphere of its pencil)")
+      ->capture_default_str();
+  sub.add_option("--protection", o.protection,
+                 "protection: bisection (edge midpoints only) | refinement (issue 16: Delaunay refinement of the "
+                 "surface's facets, circumcentres inside them, subsegments split when encroached)")
       ->capture_default_str();
   sub.add_option("--max-sinks", o.max_sinks, "R: cap on inserted sinks")->capture_default_str();
   sub.add_option("--out", o.out, "output directory")->capture_default_str();

@@ -59,12 +59,12 @@ inline Surface icosphere(int levels, std::uint64_t seed, double jitter = 0.02) {
   return s;
 }
 
-/// Torus (R, r) from an nu x nv grid, grid positions jittered by up to a tenth of a step in u
-/// and v and the tube radius by 0.2% (seeded).  (Jitter of a third of a step makes triangles
-/// so obtuse that edge bisection no longer converges.)
-inline Surface torus(int nu, int nv, std::uint64_t seed, double R = 1.0, double r = 0.4) {
+/// Torus (R, r) from an nu x nv grid, grid positions jittered by up to `jitter` (default a
+/// tenth) of a step in u and v and the tube radius by 2 jitter % (seeded).  (Jitter of a third
+/// of a step makes triangles so obtuse that edge bisection no longer converges.)
+inline Surface torus(int nu, int nv, std::uint64_t seed, double R = 1.0, double r = 0.4, double jitter = 0.1) {
   std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> u(-0.1, 0.1);
+  std::uniform_real_distribution<double> u(-jitter, jitter);
   Surface s;
   const double pi = std::acos(-1.0);
   for (int i = 0; i < nu; ++i)

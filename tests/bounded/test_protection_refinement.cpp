@@ -1,0 +1,122 @@
+// SPDX-License-Identifier: MIT
+// bounded/protection: protection by Delaunay refinement of the surface's facets (issue 16):
+// it ends with every boundary triangle a Delaunay face where edge bisection hits its cap, its
+// new vertices lie on the input surface, the enclosed volume is the input's, and the pipeline
+// validates on its result.
+#include "bounded/delaunay.hpp"
+#include "bounded/pipeline.hpp"
+#include "bounded/protection.hpp"
+#include "bounded/surface.hpp"
+#include "bounded/surfaces.hpp"
+#include "support/seed.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+using namespace sliverkit;
+using bounded::Surface;
+using geometry::Vec3;
+
+namespace {
+
+/// Distance from x to triangle abc (double; brute-force oracle, independent of the kit).
+double distance_to_triangle(const Vec3<double>& x, const Vec3<double>& a, const Vec3<double>& b, const Vec3<double>& c) {
+  const auto seg = [&](const Vec3<double>& p, const Vec3<double>& q) {
+    const Vec3<double> d = q - p;
+    const double t = std::clamp(dot(x - p, d) / std::max(dot(d, d), 1e-300), 0.0, 1.0);
+    const Vec3<double> y{p.x + t * d.x, p.y + t * d.y, p.z + t * d.z};
+    return std::sqrt(squared_norm(x - y));
+  };
+  const Vec3<double> n = cross(b - a, c - a);
+  const double nn = dot(n, n);
+  const double h = dot(x - a, n) / nn;
+  const Vec3<double> y{x.x - h * n.x, x.y - h * n.y, x.z - h * n.z};  // projection on the plane
+  const bool inside = dot(cross(b - a, y - a), n) >= 0 && dot(cross(c - b, y - b), n) >= 0 && dot(cross(a - c, y - c), n) >= 0;
+  if (inside) return std::abs(h) * std::sqrt(nn);
+  return std::min({seg(a, b), seg(b, c), seg(c, a)});
+}
+
+/// The largest distance from a vertex of `after` to the surface `before`.
+double largest_distance(const Surface& before, const Surface& after) {
+  double worst = 0;
+  for (const auto& x : after.points) {
+    double d = INFINITY;
+    for (const auto& t : before.triangles)
+      d = std::min(d, distance_to_triangle(x, before.points[t[0]], before.points[t[1]], before.points[t[2]]));
+    worst = std::max(worst, d);
+  }
+  return worst;
+}
+
+double volume(const Surface& s) { return bounded::six_volume(s).get_d() / 6; }
+
+void check_protected(const Surface& input, const Surface& s, const bounded::ProtectionReport& rep) {
+  INFO(rep.summary());
+  CHECK(rep.rule == bounded::ProtectionRule::refinement);
+  CHECK(rep.unprotected == 0);
+  CHECK(!rep.capped);
+  CHECK(bounded::unprotected_triangles(s.points, s.triangles).empty());  // exact
+  CHECK(bounded::delaunay_missing_faces(s).empty());                     // CGAL's Delaunay triangulation holds them
+  CHECK(largest_distance(input, s) <= 1e-12);                            // new vertices on the input surface
+  CHECK(std::abs(volume(s) - volume(input)) <= 1e-12 * std::abs(volume(input)));
+}
+
+}  // namespace
+
+TEST_CASE("bounded: protection by refinement ends where bisection hits its cap (obtuse torus triangles)", "[bounded]") {
+  const auto seed = testing::test_seed("bounded protection refinement torus");
+  // Jitter of a third of a step: obtuse triangles on a curved surface.
+  const Surface input = bounded::check_surface(testing::torus(24, 12, seed, 1.0, 0.4, 0.33));
+  Surface bisected = input;
+  const size_t cap = 10 * input.triangles.size() + 1000;
+  const auto b = bounded::protect(bisected, cap, bounded::delaunay_missing_faces);
+  INFO("seed " << seed << "; bisection: " << b.summary());
+  Surface s = input;
+  const auto rep = bounded::protect_by_refinement(s, cap, bounded::delaunay_missing_faces);
+  check_protected(input, s, rep);
+  CHECK(rep.splits + rep.facet_points < cap);
+  // The comparison this rule exists for; if bisection ends too, refinement must not need more.
+  if (b.unprotected == 0) CHECK(rep.splits + rep.facet_points <= 2 * b.splits + 100);
+}
+
+TEST_CASE("bounded: protection by refinement on tori, a sphere, boxes and wedges", "[bounded]") {
+  const auto seed = testing::test_seed("bounded protection refinement shapes");
+  INFO("seed " << seed);
+  std::vector<Surface> inputs = {testing::torus(40, 16, seed), testing::icosphere(2, seed, 0.2),
+                                 testing::box(1, 2, 3), testing::box(1, 1, 1e-3), testing::wedge(45), testing::wedge(60), testing::wedge(90)};
+  for (size_t i = 0; i < inputs.size(); ++i) {
+    INFO("surface " << i);
+    const Surface input = bounded::check_surface(inputs[i]);
+    Surface s = input;
+    const auto rep = bounded::protect_by_refinement(s, 10 * input.triangles.size() + 1000, bounded::delaunay_missing_faces);
+    check_protected(input, s, rep);
+    CHECK(rep.facets <= input.triangles.size());
+  }
+  // A box's six faces are six facets (coplanar triangles merged).
+  Surface box = bounded::check_surface(testing::box(1, 2, 3));
+  CHECK(bounded::protect_by_refinement(box, 1000, bounded::delaunay_missing_faces).facets == 6);
+}
+
+TEST_CASE("bounded: protection by refinement stops at its vertex cap and says so", "[bounded]") {
+  const auto seed = testing::test_seed("bounded protection refinement cap");
+  Surface s = bounded::check_surface(testing::torus(24, 12, seed, 1.0, 0.4, 0.33));
+  const auto rep = bounded::protect_by_refinement(s, 5, bounded::delaunay_missing_faces);
+  INFO("seed " << seed << ": " << rep.summary());
+  CHECK(rep.unprotected > 0);
+  CHECK(rep.capped);
+  CHECK(rep.splits + rep.facet_points >= 5);
+  CHECK(rep.summary().find("vertex cap reached") != std::string::npos);
+}
+
+TEST_CASE("bounded: the pipeline validates after protection by refinement", "[bounded]") {
+  const auto seed = testing::test_seed("bounded protection refinement pipeline");
+  bounded::PipelineOptions o;
+  o.protection = bounded::ProtectionRule::refinement;
+  const auto r = bounded::run_pipeline(bounded::check_surface(testing::torus(24, 12, seed, 1.0, 0.4, 0.33)), o);
+  INFO("seed " << seed << ": " << r.protection.summary());
+  CHECK(r.protection.rule == bounded::ProtectionRule::refinement);
+  CHECK(r.ok());  // I, R and X validated exactly, limits and Weight Property held
+  CHECK(r.valid_X.conformity.ok());
+}
