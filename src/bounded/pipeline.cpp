@@ -153,9 +153,21 @@ PipelineResult run_pipeline(const Surface& input, const PipelineOptions& o) {
   auto t0 = std::chrono::steady_clock::now();
   r.boundary = input;
   const size_t cap = o.max_splits > 0 ? o.max_splits : 10 * input.triangles.size() + 1000;
-  r.protection = o.protection == ProtectionRule::refinement
-                     ? protect_by_refinement(r.boundary, cap, delaunay_missing_faces, o.progress)
-                     : protect(r.boundary, cap, delaunay_missing_faces, o.progress, o.protecting);
+  if (o.protection == ProtectionRule::refinement) {
+    r.protection = protect_by_refinement(r.boundary, cap, delaunay_missing_faces, o.progress);
+  } else {
+    Surface bisected = r.boundary;
+    r.protection = protect(bisected, cap, delaunay_missing_faces, o.progress, o.protecting);
+    if (r.protection.unprotected == 0 || o.protection == ProtectionRule::bisection) {
+      r.boundary = std::move(bisected);
+    } else {
+      // automatic: bisection reached its cap; refinement from the input surface instead.
+      say(r.protection.summary() + "; protection by refinement instead");
+      const size_t tried = r.protection.splits;
+      r.protection = protect_by_refinement(r.boundary, cap, delaunay_missing_faces, o.progress);
+      r.protection.bisection_tried = tried;
+    }
+  }
   say(r.protection.summary());
   if (r.protection.unprotected > 0) throw SurfaceError(r.protection.summary());
   r.B = surface_row(r.boundary);

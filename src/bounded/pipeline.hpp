@@ -30,7 +30,7 @@ struct PipelineOptions {
   std::uint64_t seed = 1;
   size_t max_splits = 0;           ///< protection: edge-split cap (0: 10 x the input's triangles + 1000)
   ProtectingSphere protecting = ProtectingSphere::equator;  ///< protection: equator or pencil spheres (issue 16)
-  ProtectionRule protection = ProtectionRule::bisection;    ///< protection: bisection or facet refinement (issue 16)
+  ProtectionRule protection = ProtectionRule::automatic;    ///< protection: bisection, facet refinement, or bisection then refinement (issue 16)
   size_t max_insertions = 2000000; ///< R: sink cap
   bool keep_cells = false;         ///< keep per-cell measures (mesh files, figures)
   /// Beyond the paper: also run X from the same R with shifted protecting spheres

@@ -290,9 +290,12 @@ const char* to_string(ProtectingSphere p) { return p == ProtectingSphere::pencil
 ProtectionRule parse_protection_rule(const std::string& s) {
   if (s == "bisection") return ProtectionRule::bisection;
   if (s == "refinement") return ProtectionRule::refinement;
-  throw std::invalid_argument("protection must be bisection or refinement, not '" + s + "'");
+  if (s == "auto") return ProtectionRule::automatic;
+  throw std::invalid_argument("protection must be auto, bisection or refinement, not '" + s + "'");
 }
-const char* to_string(ProtectionRule r) { return r == ProtectionRule::refinement ? "refinement" : "bisection"; }
+const char* to_string(ProtectionRule r) {
+  return r == ProtectionRule::refinement ? "refinement" : r == ProtectionRule::automatic ? "auto" : "bisection";
+}
 
 Sphere<Exact> equator_sphere(const std::vector<Vec3<double>>& points, const Triangle& t) {
   return geometry::circumcircle(exact(points[t[0]]), exact(points[t[1]]), exact(points[t[2]])).value();
@@ -544,6 +547,7 @@ std::string ProtectionReport::summary() const {
   std::ostringstream os;
   os << "protection: " << initial_unprotected << " of " << initial_triangles
      << " boundary triangles had a vertex in their equator sphere; ";
+  if (bisection_tried > 0) os << "bisection reached its cap after " << bisection_tried << " splits, so ";
   if (rule == ProtectionRule::refinement) {
     os << "refinement of " << facets << " facets: " << splits << " subsegment splits and " << facet_points
        << " facet points in " << rounds << " rounds";

@@ -119,7 +119,10 @@ std::vector<std::pair<int, int>> unprotected_triangles(const std::vector<Vec3<do
 ///  - bisection: edge splits at midpoints only (each input triangle keeps a bisection
 ///    structure); the experimental paper's setting, the kit's data sets' published tables.
 ///  - refinement: Delaunay refinement of the surface's facets (protect_by_refinement).
-enum class ProtectionRule { bisection, refinement };
+///  - automatic (the default): bisection; where it reaches its cap, refinement from the input
+///    surface instead (a surface bisection protects keeps its bisection result, and the kit's
+///    published tables with it).
+enum class ProtectionRule { bisection, refinement, automatic };
 ProtectionRule parse_protection_rule(const std::string& s);
 const char* to_string(ProtectionRule r);
 
@@ -127,6 +130,7 @@ struct ProtectionReport {
   ProtectionRule rule = ProtectionRule::bisection;
   size_t facets = 0;        ///< refinement: maximal coplanar regions of the input
   size_t facet_points = 0;  ///< refinement: circumcentres inserted inside facets
+  size_t bisection_tried = 0;  ///< automatic: the splits bisection made before its cap (0: not tried or it protected)
   size_t initial_vertices = 0, initial_triangles = 0;
   size_t initial_unprotected = 0;
   ProtectingSphere kind = ProtectingSphere::equator;

@@ -25,7 +25,7 @@ struct MeshCliOptions {
   size_t max_splits = 0, max_sinks = 2000000;
   bool json = false, quiet = false, no_figure = false, boundary_aware = false;
   std::string protecting = "equator";
-  std::string protection = "bisection";
+  std::string protection = "auto";
 };
 
 int run_mesh(const MeshCliOptions& o) {
@@ -75,8 +75,8 @@ void declare_options(CLI::App& sub, MeshCliOptions& o) {
                  "(issue 16: split only a triangle with no empty sphere of its pencil)")
       ->capture_default_str();
   sub.add_option("--protection", o.protection,
-                 "protection: bisection (edge midpoints only) | refinement (issue 16: Delaunay refinement of the "
-                 "surface's facets, circumcentres inside them, subsegments split when encroached)")
+                 "protection: auto (bisection; where it reaches its cap, refinement instead) | bisection (edge "
+                 "midpoints only) | refinement (issue 16: Delaunay refinement of the surface's facets)")
       ->capture_default_str();
   sub.add_option("--max-sinks", o.max_sinks, "R: cap on inserted sinks")->capture_default_str();
   sub.add_option("--out", o.out, "output directory")->capture_default_str();

@@ -97,6 +97,8 @@ nlohmann::json mesh_report(const std::string& surface, const bounded::PipelineOp
                           {"protecting_sphere", bounded::to_string(o.protecting)}}},
           {"B", {{"vertices", r.B.vertices}, {"triangles", r.B.triangles}, {"input_vertices", r.input.points.size()},
                  {"input_triangles", r.input.triangles.size()}, {"reoriented", r.input.reoriented},
+                 {"protection", bounded::to_string(r.protection.rule)}, {"facet_points", r.protection.facet_points},
+                 {"bisection_splits_before_cap", r.protection.bisection_tried},
                  {"splits", r.protection.splits}, {"initially_unprotected", r.protection.initial_unprotected},
                  {"pencil_protected", r.protection.pencil_protected}, {"tie_flips", r.protection.flips}, {"planar_flips", r.protection.planar_flips},
                  {"ratio_min", r.B.ratio_min}, {"ratio_avg", r.B.ratio_avg}, {"ratio_max", r.B.ratio_max},

@@ -120,3 +120,27 @@ TEST_CASE("bounded: the pipeline validates after protection by refinement", "[bo
   CHECK(r.ok());  // I, R and X validated exactly, limits and Weight Property held
   CHECK(r.valid_X.conformity.ok());
 }
+
+TEST_CASE("bounded: the default protection falls back to refinement where bisection reaches its cap", "[bounded]") {
+  const auto seed = testing::test_seed("bounded protection automatic");
+  const Surface input = bounded::check_surface(testing::torus(24, 12, seed, 1.0, 0.4, 0.33));
+  bounded::PipelineOptions o;  // protection: automatic
+  CHECK(o.protection == bounded::ProtectionRule::automatic);
+  const auto r = bounded::run_pipeline(input, o);
+  INFO("seed " << seed << ": " << r.protection.summary());
+  CHECK(r.protection.rule == bounded::ProtectionRule::refinement);
+  CHECK(r.protection.bisection_tried > 0);
+  CHECK(r.protection.summary().find("bisection reached its cap after") != std::string::npos);
+  CHECK(r.ok());
+  // Bisection alone is refused with its one-line reason.
+  o.protection = bounded::ProtectionRule::bisection;
+  CHECK_THROWS_AS(bounded::run_pipeline(input, o), bounded::SurfaceError);
+  // Where bisection protects, the default keeps its result.
+  const Surface box = bounded::check_surface(testing::box(1, 2, 3));
+  o.protection = bounded::ProtectionRule::automatic;
+  const auto b = bounded::run_pipeline(box, o);
+  CHECK(b.protection.rule == bounded::ProtectionRule::bisection);
+  CHECK(b.protection.bisection_tried == 0);
+  o.protection = bounded::ProtectionRule::bisection;
+  CHECK(bounded::run_pipeline(box, o).boundary.points == b.boundary.points);
+}
