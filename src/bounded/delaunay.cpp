@@ -79,6 +79,30 @@ struct DomainDelaunay::Impl {
     c->info().id = next_id++;
     c->info().inside = inside;
     alive.push_back(1);
+    memo.push_back({});
+  }
+
+  /// What R has decided about a cell: each is a function of the cell's four vertices (and,
+  /// for `sink_protected`, of the fixed protecting spheres), so it is decided once per cell,
+  /// not again in every round (issue 16: boundaries with many cells whose sinks are protected).
+  struct Memo {
+    signed char bad = -1;   ///< -1 unknown, 0 / 1
+    signed char flow = -2;  ///< -2 unknown, else flow()
+    signed char sink_protected = -1;  ///< -1 unknown, 0 / 1: its rounded circumcentre is in a protecting sphere
+    double r2 = 0;
+  };
+  std::vector<Memo> memo;  // by cell id
+
+  bool bad_memo(Cell c, double ratio, double* r2_out, size_t* exact_decisions) {
+    Memo& k = memo[c->info().id];
+    if (k.bad < 0) k.bad = bad(c, ratio, &k.r2, exact_decisions) ? 1 : 0;
+    *r2_out = k.r2;
+    return k.bad == 1;
+  }
+  int flow_memo(Cell c, size_t* exact_decisions) {
+    Memo& k = memo[c->info().id];
+    if (k.flow == -2) k.flow = static_cast<signed char>(flow(c, exact_decisions));
+    return k.flow;
   }
 
   bool inside(Cell c) const { return !t.is_infinite(c) && c->info().inside; }
@@ -268,7 +292,7 @@ RefineReport DomainDelaunay::refine(const RefineOptions& o) {
     for (auto c = m.t.finite_cells_begin(); c != m.t.finite_cells_end(); ++c) {
       if (!c->info().inside) continue;
       double r2;
-      if (m.bad(c, o.ratio, &r2, &rr.exact_decisions)) bad.push_back({r2, c->info().id, c});
+      if (m.bad_memo(c, o.ratio, &r2, &rr.exact_decisions)) bad.push_back({r2, c->info().id, c});
     }
     std::sort(bad.begin(), bad.end(), [](const Bad& a, const Bad& b) { return a.r2 != b.r2 ? a.r2 > b.r2 : a.id < b.id; });
     rr.bad_at_start = bad.size();
@@ -281,7 +305,7 @@ RefineReport DomainDelaunay::refine(const RefineOptions& o) {
       Cell c = b.c;
       bool exits = false;
       for (int steps = 0;; ++steps) {
-        const int f = m.flow(c, &rr.exact_decisions);
+        const int f = m.flow_memo(c, &rr.exact_decisions);
         if (f < 0) break;
         const Cell n = c->neighbor(f);
         if (!m.inside(n) || steps > 100000) {
@@ -294,8 +318,14 @@ RefineReport DomainDelaunay::refine(const RefineOptions& o) {
         ++rr.skipped_flow_exits;
         continue;
       }
+      auto& known = m.memo[c->info().id].sink_protected;
+      if (known == 1) {
+        ++rr.skipped_protected;
+        continue;
+      }
       const Vec3<double> z = m.rounded_circumcentre(c);
-      if (m.spheres->containing(z) >= 0) {
+      if (known < 0) known = m.spheres->containing(z) >= 0 ? 1 : 0;
+      if (known == 1) {
         ++rr.skipped_protected;
         continue;
       }
@@ -339,7 +369,7 @@ RefineReport DomainDelaunay::refine(const RefineOptions& o) {
   }
   for (auto c = m.t.finite_cells_begin(); c != m.t.finite_cells_end(); ++c) {
     double r2;
-    if (c->info().inside && m.bad(c, o.ratio, &r2, &scratch)) ++r.bad_left;
+    if (c->info().inside && m.bad_memo(c, o.ratio, &r2, &scratch)) ++r.bad_left;
   }
   r.seconds = seconds_since(t0);
   return r;
