@@ -1169,8 +1169,11 @@ ConformityReport certify_conformity(const std::vector<Vec3<double>>& points, con
   for (double w : weights) wmax = std::max(wmax, w);
   const BoxGrid grid = point_grid(points);
   const auto wp = [&](int v) { return geometry::WeightedPoint<Exact>{exact(points[v]), Exact(weights[v])}; };
+  std::vector<int> undecided;
+  std::optional<Sphere<Exact>> oc_cache;  // the exact orthocircle, when the filter's second step made it
   for (size_t ti = 0; ti < triangles.size(); ++ti) {
     const auto& t = triangles[ti];
+    oc_cache.reset();
     // Filter: the weighted equator sphere (s = 0) by interval arithmetic on the inputs, with
     // every other vertex certainly outside it: certified, at the equator, strictly.
     if (const auto ioc = interval_orthocircle({points[t[0]], points[t[1]], points[t[2]]},
@@ -1180,18 +1183,60 @@ ConformityReport certify_conformity(const std::vector<Vec3<double>>& points, con
       const double slack = std::max({c.x.sup() - c.x.inf(), c.y.sup() - c.y.inf(), c.z.sup() - c.z.inf()});
       const double reach = (rho + std::sqrt(wmax) + slack) * (1 + 1e-9) + 1e-300;
       const Vec3<double> cd{CGAL::to_double(c.x), CGAL::to_double(c.y), CGAL::to_double(c.z)};
-      bool certain = true;
+      // The vertices the enclosure leaves undecided (beyond kUndecided: the LP below).
+      constexpr size_t kUndecided = 32;
+      bool certain = true, too_many = false;
+      undecided.clear();
       grid.query(around(cd, reach), [&](int q) {
-        if (!certain || incident(t, q)) return;
-        if (!(power_enclosure(c.x, c.y, c.z, ioc->weight, points[q], weights[q]).inf() > 0)) certain = false;
+        if (too_many || incident(t, q)) return;
+        if (!(power_enclosure(c.x, c.y, c.z, ioc->weight, points[q], weights[q]).inf() > 0)) {
+          certain = false;
+          if (undecided.size() == kUndecided) too_many = true;
+          else undecided.push_back(q);
+        }
       });
       if (certain) {
         ++r.certified;
         ++r.at_equator;
         continue;
       }
+      if (!too_many) {
+        // s = 0 decided exactly on the undecided vertices alone (every other vertex is
+        // certainly outside the s = 0 sphere, so its LP root has the sign of its slope and can
+        // neither exclude s = 0 nor close the interval there): when every undecided vertex has
+        // power >= 0, s = 0 is admissible, exactly as the LP below finds it, and the triangle is
+        // tied iff a vertex lies on every sphere of the pencil (power 0, slope 0) or vertices
+        // on the s = 0 sphere bound s from both sides (lo = hi = 0).
+        if (const auto o = geometry::orthocircle(wp(t[0]), wp(t[1]), wp(t[2]))) oc_cache = *o;
+        if (oc_cache) {
+          const Vec3<Exact> c0 = oc_cache->point;
+          const Vec3<Exact> n = cross(wp(t[1]).point - wp(t[0]).point, wp(t[2]).point - wp(t[0]).point);
+          bool admissible = true, tie = false, below = false, above = false;
+          for (int q : undecided) {
+            const Vec3<Exact> d = exact(points[q]) - c0;
+            const int p0 = sgn(Exact(squared_norm(d) - oc_cache->weight - Exact(weights[q])));
+            if (p0 < 0) {
+              admissible = false;
+              break;
+            }
+            if (p0 > 0) continue;
+            const int slope = sgn(Exact(dot(n, d)));
+            if (slope == 0) tie = true;
+            else (slope > 0 ? above : below) = true;
+          }
+          if (admissible) {
+            ++r.certified;
+            ++r.at_equator;
+            r.tied += tie || (above && below) ? 1 : 0;
+            continue;
+          }
+        }
+      }
     }
-    const auto oc = geometry::orthocircle(wp(t[0]), wp(t[1]), wp(t[2]));
+    std::optional<Sphere<Exact>> oc = oc_cache;
+    if (!oc) {
+      if (const auto o = geometry::orthocircle(wp(t[0]), wp(t[1]), wp(t[2]))) oc = *o;
+    }
     bool certified = false, at_equator = false, strict = false;
     if (oc) {
       const Vec3<Exact> c0 = oc->point;
