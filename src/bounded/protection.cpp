@@ -1099,8 +1099,7 @@ ProtectionReport protect_by_refinement(Surface& s, size_t max_points, const Miss
     std::vector<Target> targets;
     for (const auto& [t, q] : bad) {
       (void)q;
-      const FilteredSphere f = filtered_equator(s.points, s.triangles[t]);
-      targets.push_back({t, s.triangles[t], f.centre});
+      targets.push_back({t, s.triangles[t], filtered_equator(s.points, s.triangles[t]).centre});
     }
     size_t progress_made = 0;
     for (const Target& g : targets) {
@@ -1153,7 +1152,7 @@ ProtectionReport protect_by_refinement(Surface& s, size_t max_points, const Miss
     if (progress_made == 0) r.capped = true;  // nothing could be placed: refinement has reached its end
   }
   r.flips = fm.flips() - r.planar_flips;
-  if (added() > 0 || fm.flips() > 0) {
+  if (r.unprotected == 0 && (added() > 0 || fm.flips() > 0)) {  // (unprotected: the caller refuses it with the summary)
     const bool reoriented = s.reoriented;
     s = check_surface(std::move(s));
     s.reoriented = reoriented;
