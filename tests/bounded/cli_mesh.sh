@@ -64,4 +64,15 @@ expect_error "unsupported format" "unsupported surface format" mesh "$tmp/x.xyz"
 expect_error "omega0 out of range" "omega0" mesh "$cube" --omega0 0.5 --out "$tmp/bad7"
 expect_error "ratio out of range" "ratio" mesh "$cube" --ratio 0.5 --out "$tmp/bad8"
 expect_error "unknown criterion" "criterion" mesh "$cube" --criterion foo --out "$tmp/bad9"
+expect_error "unknown protection rule" "protection must be auto, bisection or refinement" mesh "$cube" --protection foo --out "$tmp/bad10"
+# each protection rule on the cube: validated, and report.json names the rule that protected
+for rule in auto bisection refinement; do
+  "$sk" mesh "$cube" --protection "$rule" --out "$tmp/rule-$rule" --quiet --no-figure >/dev/null 2>&1
+  check "--protection $rule: exit 0" [ $? -eq 0 ]
+  want=$rule; [ "$rule" = auto ] && want=bisection  # the cube needs no fallback
+  check "--protection $rule: validated, protected by $want" python3 -c "
+import json, sys
+d = json.load(open('$tmp/rule-$rule/report.json'))
+sys.exit(0 if d['ok'] and d['B']['protection'] == '$want' else 1)"
+done
 exit $fail
