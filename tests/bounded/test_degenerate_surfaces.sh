@@ -4,10 +4,12 @@
 # vertex one ulp off the face's plane (vertices at one ulp from a plane, and coplanar
 # neighbouring triangles), about a vertex 1e-7 from a corner (needle triangles), and about a
 # vertex 1e-7 from an edge's midpoint (cap triangles, an angle within 1e-6 of 180 degrees).
-# Each is a valid closed surface; `sliverkit mesh` must mesh it with every stage validated
-# exactly (report.json "ok": true), or refuse it with one line, exit 2 and no X.mesh -- never a
-# crash, an internal error or an unvalidated mesh.  Which of the two each gets is printed (the
-# bounded-meshing issue, 16, is the one that turns refusals into meshes).
+# Each is a valid closed surface; `sliverkit mesh` (default options) must mesh it with every
+# stage validated exactly (report.json "ok": true) -- never a crash, an internal error or an
+# unvalidated mesh.  Bisection alone refuses the needles and the caps (split cap reached); the
+# default's refinement fallback (issue 16) meshes them, and that is asserted here, and so is the
+# rule that protected each (report.json B.protection).  `--protection bisection` must still
+# refuse them the way bad input is refused: one line, exit 2, no X.mesh.
 #   Usage: test_degenerate_surfaces.sh BIN
 source "$(dirname "$0")/../support/cli_lib.sh" "$1"
 
@@ -50,16 +52,21 @@ write("needles", lambda q, n: near(q, 1e-7))
 write("caps", lambda q, n: near_edge(q, 1e-7))
 PY
 
-for s in ulp_from_plane needles caps; do
+for s in ulp_from_plane:bisection needles:refinement caps:refinement; do
+  rule=${s#*:} s=${s%:*}
   "$sk" mesh "$tmp/$s.off" --quiet --no-figure --out "$tmp/$s" >"$tmp/$s.out" 2>"$tmp/$s.err"
   rc=$?
-  if [ $rc -eq 0 ]; then
-    check "$s: meshed, every stage validated exactly" grep -q '"ok": true' "$tmp/$s/report.json"
-    check "$s: X.mesh written" test -s "$tmp/$s/X.mesh"
-  else
-    check "$s: refused with exit 2 (not $rc)" test $rc -eq 2
-    check "$s: one line on stderr: $(head -c 300 "$tmp/$s.err")" test "$(wc -l <"$tmp/$s.err")" -eq 1
-    check "$s: no X.mesh" test ! -e "$tmp/$s/X.mesh"
+  check "$s: meshed (exit $rc: $(head -c 300 "$tmp/$s.err"))" test $rc -eq 0
+  check "$s: every stage validated exactly" grep -q '"ok": true' "$tmp/$s/report.json"
+  check "$s: protected by $rule" grep -q "\"protection\": \"$rule\"" "$tmp/$s/report.json"
+  check "$s: X.mesh written" test -s "$tmp/$s/X.mesh"
+  if [ "$rule" = refinement ]; then
+    "$sk" mesh "$tmp/$s.off" --protection bisection --quiet --no-figure --out "$tmp/$s-b" >"$tmp/$s-b.out" 2>"$tmp/$s-b.err"
+    rc=$?
+    check "$s, bisection alone: refused with exit 2 (not $rc)" test $rc -eq 2
+    check "$s, bisection alone: one line naming the cap: $(head -c 200 "$tmp/$s-b.err")" \
+      sh -c "[ \$(wc -l <'$tmp/$s-b.err') -eq 1 ] && grep -q 'split cap reached' '$tmp/$s-b.err'"
+    check "$s, bisection alone: no X.mesh" test ! -e "$tmp/$s-b/X.mesh"
   fi
 done
 exit $fail
