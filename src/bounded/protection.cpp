@@ -121,6 +121,12 @@ Sign power_sign(const FilteredSphere& s, const Vec3<double>& x, double w = 0) {
 
 bool incident(const Triangle& t, int v) { return t[0] == v || t[1] == v || t[2] == v; }
 
+/// p, q, o make a proper (non-collinear) triangle, exactly: a split point must leave two on
+/// each side of the split edge.
+bool proper_triangle(const Vec3<double>& p, const Vec3<double>& q, const Vec3<double>& o) {
+  return squared_norm(cross(exact(q) - exact(p), exact(o) - exact(p))) != 0;
+}
+
 double spacing(const std::vector<Vec3<double>>& pts) {
   Vec3<double> lo = pts[0], hi = pts[0];
   for (const auto& p : pts) {
@@ -683,14 +689,11 @@ ProtectionReport protect(Surface& s, size_t max_splits, const MissingFaces& miss
       const Vec3<double> m{(a.x + b.x) / 2, (a.y + b.y) / 2, (a.z + b.z) / 2};
       // The rounded midpoint must make two proper triangles on each side (it fails for an
       // edge a few ulps long): otherwise bisection has reached its end.
-      const auto proper = [&](const Vec3<double>& p, const Vec3<double>& q, const Vec3<double>& o) {
-        return squared_norm(cross(exact(q) - exact(p), exact(o) - exact(p))) != 0;
-      };
       bool ok = !(m == a || m == b);
       for (int f : faces)
         for (int v : s.triangles[f])
           if (ok && v != c.edge.first && v != c.edge.second)
-            ok = proper(a, m, s.points[v]) && proper(m, b, s.points[v]);
+            ok = proper_triangle(a, m, s.points[v]) && proper_triangle(m, b, s.points[v]);
       if (!ok) {
         r.capped = true;
         continue;
@@ -1011,13 +1014,10 @@ std::optional<Vec3<double>> proper_midpoint(const Surface& s, const FacetMesh& f
     if (f > 0.25 && f < 0.75) m = {O.x + (X.x - O.x) * f, O.y + (X.y - O.y) * f, O.z + (X.z - O.z) * f};
   }
   if (m == A || m == B) return std::nullopt;
-  const auto proper = [&](const Vec3<double>& p, const Vec3<double>& q, const Vec3<double>& o) {
-    return squared_norm(cross(exact(q) - exact(p), exact(o) - exact(p))) != 0;
-  };
   for (int t : fm.faces(a, b)) {
     if (t < 0) continue;
     const int c = fm.apex(t, a, b);
-    if (!proper(A, m, s.points[c]) || !proper(m, B, s.points[c])) return std::nullopt;
+    if (!proper_triangle(A, m, s.points[c]) || !proper_triangle(m, B, s.points[c])) return std::nullopt;
   }
   return m;
 }
@@ -1063,7 +1063,6 @@ ProtectionReport protect_by_refinement(Surface& s, size_t max_points, const Miss
   };
   for (;;) {
     const BoxGrid pg = point_grid(s.points);
-    const auto segs = fm.segments();
     std::vector<std::pair<int, int>> bad = unprotected_in(s.points, pg, s.triangles);
     if (r.rounds == 0) r.initial_unprotected = bad.size();
     if (bad.empty() && missing_faces) {
@@ -1084,6 +1083,7 @@ ProtectionReport protect_by_refinement(Surface& s, size_t max_points, const Miss
     // An offending triangle gets its circumcentre (the centre of its equator sphere),
     // unless that point lies beyond its facet or encroaches a subsegment: then the subsegment
     // is split instead (Shewchuk, Tetrahedral mesh generation by Delaunay refinement, 1998).
+    const auto segs = fm.segments();
     BoxGrid seg_grid(spacing(s.points));
     for (size_t i = 0; i < segs.size(); ++i) {
       const auto& A = s.points[segs[i].first];
