@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: MIT
 # Issue 10: reproduces Tables 1-5 of the experimental paper in one command.  Builds the data
 # sets (experiments/datasets.sh), then `sliverkit tables` (src/studies/tables.hpp) runs the
-# pipeline of `sliverkit mesh --boundary-aware` on each (B -> I -> R -> X, and X+ beyond the
+# pipeline of `sliverkit mesh --boundary-aware --sliver-refinement off` on each (B -> I -> R -> X, and X+ beyond the
 # paper, all validated exactly) and writes experiments/TABLES.md (our tables beside the
 # paper's, src/studies/tables_paper.json) and the figures experiments/tables/NAME.png.
 # Per-run outputs (meshes, reports) go to BUILD/tables/.

@@ -197,7 +197,8 @@ std::vector<int> delaunay_missing_faces(const Surface& boundary) {
   return missing;
 }
 
-DomainDelaunay::DomainDelaunay(const Surface& boundary, ProtectingSphere kind) : impl_(std::make_unique<Impl>()) {
+DomainDelaunay::DomainDelaunay(const Surface& boundary, ProtectingSphere kind, const std::vector<Vec3<double>>& interior)
+    : impl_(std::make_unique<Impl>()) {
   const auto t0 = std::chrono::steady_clock::now();
   Impl& m = *impl_;
   m.points = boundary.points;
@@ -208,12 +209,18 @@ DomainDelaunay::DomainDelaunay(const Surface& boundary, ProtectingSphere kind) :
     std::sort(k.begin(), k.end());
     m.boundary_faces.insert(k);
   }
+  m.spheres = std::make_unique<EquatorSpheres>(m.points, m.boundary, kind);
+  for (const auto& z : interior)
+    if (m.spheres->containing(z) >= 0)
+      throw SurfaceError("an interior point lies in a protecting sphere (the boundary would not stay protected)");
+  m.points.insert(m.points.end(), interior.begin(), interior.end());
   std::vector<std::pair<Point, int>> input;
   input.reserve(m.points.size());
   for (size_t i = 0; i < m.points.size(); ++i)
     input.push_back({Point(m.points[i].x, m.points[i].y, m.points[i].z), static_cast<int>(i)});
   m.t.insert(input.begin(), input.end());
-  if (m.t.number_of_vertices() != m.points.size()) throw SurfaceError("duplicate boundary vertices");
+  if (m.t.number_of_vertices() != m.points.size()) 
+    throw SurfaceError(interior.empty() ? "duplicate boundary vertices" : "duplicate vertices in the domain");
   if (m.t.dimension() != 3) throw SurfaceError("the boundary vertices are coplanar");
   m.vertices.assign(m.points.size(), DT::Vertex_handle());
   for (auto v = m.t.finite_vertices_begin(); v != m.t.finite_vertices_end(); ++v) m.vertices[v->info()] = v;
@@ -246,10 +253,11 @@ DomainDelaunay::DomainDelaunay(const Surface& boundary, ProtectingSphere kind) :
       stack.push_back(n);
     }
   }
-  // Independent oracle: CGAL's Side_of_triangle_mesh at each finite cell's centroid.
+  // Independent oracle: CGAL's Side_of_triangle_mesh at each finite cell's centroid (for I;
+  // with interior points, the pipeline's exact validation of the result checks the domain).
   std::vector<Vec3<double>> centroids;
   std::vector<Cell> finite;
-  for (auto c = m.t.finite_cells_begin(); c != m.t.finite_cells_end(); ++c) {
+  for (auto c = m.t.finite_cells_begin(); c != m.t.finite_cells_end() && interior.empty(); ++c) {
     const auto v = m.tet(c);
     centroids.push_back({(v[0].x + v[1].x + v[2].x + v[3].x) / 4, (v[0].y + v[1].y + v[2].y + v[3].y) / 4,
                          (v[0].z + v[1].z + v[2].z + v[3].z) / 4});
@@ -268,7 +276,6 @@ DomainDelaunay::DomainDelaunay(const Surface& boundary, ProtectingSphere kind) :
       for (int b = a + 1; b < 4; ++b) l2 = std::max(l2, squared_norm(v[a] - v[b]));
     if (std::abs(orient(v[0], v[1], v[2], v[3])) > 1e-9 * l2 * std::sqrt(l2)) ++m.initial.label_disagreements;
   }
-  m.spheres = std::make_unique<EquatorSpheres>(m.points, m.boundary, kind);
   m.initial.seconds = seconds_since(t0);
 }
 
@@ -373,6 +380,10 @@ RefineReport DomainDelaunay::refine(const RefineOptions& o) {
   }
   r.seconds = seconds_since(t0);
   return r;
+}
+
+std::vector<Vec3<double>> DomainDelaunay::interior_points() const {
+  return {impl_->points.begin() + static_cast<std::ptrdiff_t>(impl_->boundary_vertices), impl_->points.end()};
 }
 
 BoundedMesh DomainDelaunay::mesh() const {

@@ -78,7 +78,12 @@ class DomainDelaunay {
   /// I: the Delaunay triangulation of the (protected) boundary's vertices.  Throws
   /// SurfaceError if a boundary triangle is not a face of it (protection incomplete).
   /// `kind`: the protecting spheres that refinement must keep empty (protection.hpp).
-  explicit DomainDelaunay(const Surface& boundary, ProtectingSphere kind = ProtectingSphere::equator);
+  /// `interior`: points strictly inside the domain inserted with the boundary's (the sinks of
+  /// an earlier R kept when the pipeline refines for slivers); each must lie strictly outside
+  /// every protecting sphere, or the constructor throws SurfaceError.  The labels are checked
+  /// against Side_of_triangle_mesh (InitialReport) only without interior points.
+  explicit DomainDelaunay(const Surface& boundary, ProtectingSphere kind = ProtectingSphere::equator,
+                          const std::vector<Vec3<double>>& interior = {});
   ~DomainDelaunay();
   DomainDelaunay(const DomainDelaunay&) = delete;
   DomainDelaunay& operator=(const DomainDelaunay&) = delete;
@@ -93,6 +98,9 @@ class DomainDelaunay {
   /// leaves the domain first: then nothing is inserted and the boundary stays untouched.
   /// Flow and sink decisions are exact (interval filter, GMP fallback).
   RefineReport refine(const RefineOptions& options);
+
+  /// The vertices after the boundary's: those given to the constructor, then the inserted sinks.
+  std::vector<Vec3<double>> interior_points() const;
 
   /// The inside cells (sorted canonically) as a BoundedMesh.
   BoundedMesh mesh() const;

@@ -4,11 +4,16 @@
 #include "constants/parameters.hpp"
 #include "exudation/mesh.hpp"
 #include "geometry/orthosphere.hpp"
+#include "geometry/tetra_quality.hpp"
 #include "resources/memory_budget.hpp"
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <map>
+#include <memory>
+#include <set>
+#include <tuple>
 #include <sstream>
 
 namespace sliverkit::bounded {
@@ -68,6 +73,83 @@ std::string thousands(long n) {
 
 std::string duration(double s) { return s < 60 ? fmt(s, 1) + " s" : fmt(s / 60, 1) + " min"; }
 
+/// Where to refine for the slivers X left (PipelineOptions::refine_slivers): for each cell of
+/// X with a true minimum dihedral angle below 5 degrees (in doubles: this only chooses where to
+/// refine; the statistics count the slivers), the boundary triangle whose protecting sphere
+/// holds the cell's circumcentre (rounded) is split; else, for a cell with a boundary facet,
+/// its boundary facets; else its circumcentre becomes a new interior point when it lies
+/// strictly inside the domain (it is in no protecting sphere).  Triangles sorted, each once.
+struct SliverTargets {
+  std::vector<int> triangles;
+  std::vector<Vec3<double>> interior;
+};
+SliverTargets sliver_targets(const BoundedMesh& X, const Surface& boundary, ProtectingSphere kind,
+                             SliverRefinementReport* bs) {
+  const auto& pts = X.mesh.points;
+  const EquatorSpheres spheres(pts, X.boundary, kind);
+  std::map<std::array<int, 3>, int> face;
+  for (size_t f = 0; f < X.boundary.size(); ++f) {
+    std::array<int, 3> k = X.boundary[f];
+    std::sort(k.begin(), k.end());
+    face.emplace(k, static_cast<int>(f));
+  }
+  std::vector<int> targets;
+  std::vector<Vec3<double>> candidates;
+  bs->slivers_at_last_pass = 0;
+  for (const auto& c : X.mesh.cells) {
+    std::array<Vec3<double>, 4> v;
+    for (int i = 0; i < 4; ++i) v[i] = pts[c.vertex[i]];
+    const auto q = geometry::tetra_quality(v);
+    if (q && q->min_dihedral_degrees(geometry::DihedralConvention::true_angle) >= quality::kSliverDegrees) continue;
+    ++bs->slivers_at_last_pass;
+    std::array<Vec3<Exact>, 4> e;
+    for (int i = 0; i < 4; ++i) e[i] = exact(v[i]);
+    const auto cs = geometry::circumsphere(e[0], e[1], e[2], e[3]);
+    if (cs) {
+      const Vec3<double> z{geometry::nearest_double(cs->point.x), geometry::nearest_double(cs->point.y),
+                           geometry::nearest_double(cs->point.z)};
+      const int t = spheres.containing(z);
+      if (t >= 0) {
+        targets.push_back(t);
+        ++bs->by_sphere;
+        continue;
+      }
+      bool facet = false;
+      for (int i = 0; i < 4; ++i) facet = facet || c.neighbor[i] == triangulation::kWall;
+      if (!facet) {
+        candidates.push_back(z);
+        continue;
+      }
+    }
+    bool any = false;
+    for (int i = 0; i < 4; ++i) {
+      if (c.neighbor[i] != triangulation::kWall) continue;
+      std::array<int, 3> k;
+      for (int j = 1, n = 0; j < 4; ++j) k[n++] = c.vertex[(i + j) & 3];
+      std::sort(k.begin(), k.end());
+      const auto it = face.find(k);
+      if (it != face.end()) targets.push_back(it->second), any = true;
+    }
+    ++(any ? bs->by_facet : bs->untreated);
+  }
+  std::sort(targets.begin(), targets.end());
+  targets.erase(std::unique(targets.begin(), targets.end()), targets.end());
+  SliverTargets out{std::move(targets), {}};
+  std::sort(candidates.begin(), candidates.end(), [](const Vec3<double>& a, const Vec3<double>& b) {
+    return std::tie(a.x, a.y, a.z) < std::tie(b.x, b.y, b.z);
+  });
+  candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+  std::set<std::array<double, 3>> at;
+  for (const auto& p : pts) at.insert({p.x, p.y, p.z});
+  const std::vector<int> side = side_of_surface(boundary, candidates);
+  for (size_t i = 0; i < candidates.size(); ++i) {
+    const auto& z = candidates[i];
+    if (side[i] > 0 && !at.count({z.x, z.y, z.z})) out.interior.push_back(z), ++bs->by_interior_point;
+    else ++bs->untreated;
+  }
+  return out;
+}
+
 }  // namespace
 
 StageStatistics stage_statistics(const BoundedMesh& m, bool keep_cells) {
@@ -95,7 +177,7 @@ std::vector<Exact> boundary_weight_caps(const BoundedMesh& m, const EquatorSpher
 }
 
 ExudationStage exudation_stage(const BoundedMesh& R, const EquatorSpheres& spheres, const std::vector<Exact>& nn2,
-                               const PipelineOptions& o) {
+                               const PipelineOptions& o, bool evaluate) {
   const auto t0 = std::chrono::steady_clock::now();
   ExudationStage x;
   const std::vector<Exact> caps = boundary_weight_caps(R, spheres, nn2, o.omega0);
@@ -121,6 +203,13 @@ ExudationStage exudation_stage(const BoundedMesh& R, const EquatorSpheres& spher
   say("X: " + std::to_string(x.exude.changed) + " weights changed, " + std::to_string(x.mesh.mesh.cells.size()) +
       " tetrahedra, " + std::to_string(x.exude.counters.mismatches()) + " mismatches in " +
       std::to_string(x.exude.counters.total()) + " decisions");
+  if (evaluate) evaluate_exudation_stage(x, spheres, nn2, o);
+  return x;
+}
+
+void evaluate_exudation_stage(ExudationStage& x, const EquatorSpheres& spheres, const std::vector<Exact>& nn2,
+                              const PipelineOptions& o) {
+  const std::vector<Exact> caps = boundary_weight_caps(x.mesh, spheres, nn2, o.omega0);
   x.valid = validate_stage(x.mesh);
   x.stats = stage_statistics(x.mesh, o.keep_cells);
   // The boundary limits and the Weight Property, exactly, for every vertex.
@@ -136,7 +225,6 @@ ExudationStage exudation_stage(const BoundedMesh& R, const EquatorSpheres& spher
       if (spheres.min_power(x.mesh.mesh.points[v], static_cast<int>(v), w) < w) ++lim.violations;
     }
   }
-  return x;
 }
 
 PipelineResult run_pipeline(const Surface& input, const PipelineOptions& o) {
@@ -170,39 +258,160 @@ PipelineResult run_pipeline(const Surface& input, const PipelineOptions& o) {
   }
   say(r.protection.summary());
   if (r.protection.unprotected > 0) throw SurfaceError(r.protection.summary());
-  r.B = surface_row(r.boundary);
   r.seconds_B = since(t0);
-  // I: conforming Delaunay triangulation, outside removed.
-  t0 = std::chrono::steady_clock::now();
-  DomainDelaunay dd(r.boundary, o.protecting);
-  r.initial = dd.initial_report();
-  r.I = dd.mesh();
-  r.seconds_I = since(t0);
+  // R and X; with refine_slivers, where X leaves slivers the boundary is split or interior
+  // points are added, and R and X run again, keeping R's sinks outside every new protecting
+  // sphere.
+  RefineOptions ro;
+  ro.ratio = o.ratio;
+  ro.progress = o.progress;
+  auto& bs = r.sliver_refinement;
+  // One run of R and X; the pass with the fewest slivers (the first of them) is the result;
+  // kPatience passes in a row without fewer slivers end the refinement.
+  constexpr size_t kPatience = 6;
+  constexpr size_t kGrowth = 4;  // a pass whose mesh grew past kGrowth times the first's is not kept
+  size_t first_vertices = 0;
+  struct Pass {
+    Surface boundary;
+    RefineReport refine;
+    BoundedMesh R;
+    std::vector<Exact> nn2;
+    std::optional<ExudationStage> X;
+    size_t slivers = 0;
+    size_t triangles_split = 0, vertices_added = 0;  ///< before this pass
+    size_t index = 0;
+  };
+  std::optional<Pass> best;
+  size_t stale = 0;  // passes since best
+  std::vector<Vec3<double>> kept;
+  const size_t boundary_cap = r.boundary.points.size() + cap;
+  RefineReport refined;  // all passes so far
+  double x_seconds = 0;  // X, all passes
+  for (;;) {
+    const auto t1 = std::chrono::steady_clock::now();
+    Pass p;
+    p.boundary = r.boundary;
+    p.triangles_split = bs.triangles_split, p.vertices_added = bs.vertices_added;
+    DomainDelaunay dd(p.boundary, o.protecting, kept);
+    if (bs.passes == 0) r.initial = dd.initial_report(), r.I = dd.mesh();
+    p.index = ++bs.passes;
+    ro.max_insertions = o.max_insertions - std::min(o.max_insertions, refined.inserted);
+    const RefineReport pass = dd.refine(ro);
+    refined.rounds.insert(refined.rounds.end(), pass.rounds.begin(), pass.rounds.end());
+    refined.inserted += pass.inserted;
+    refined.bad_left = pass.bad_left;
+    refined.capped = refined.capped || pass.capped;
+    p.R = dd.mesh();
+    p.nn2 = dd.nearest_neighbour_distance2();
+    // (Validated and measured once, for the pass kept.)
+    p.X = exudation_stage(p.R, EquatorSpheres(p.R.mesh.points, p.R.boundary, o.protecting), p.nn2, o, false);
+    refined.seconds += since(t1) - p.X->seconds;
+    x_seconds += p.X->seconds;
+    p.refine = refined;
+    if (!o.refine_slivers) {
+      best = std::move(p);
+      break;
+    }
+    const SliverTargets found = sliver_targets(p.X->mesh, p.boundary, o.protecting, &bs);
+    p.slivers = bs.slivers_at_last_pass;
+    const Surface boundary = p.boundary;
+    std::vector<Vec3<double>> interior = dd.interior_points();
+    const size_t slivers = p.slivers;
+    if (bs.passes == 1) first_vertices = p.R.mesh.points.size();
+    if (p.R.mesh.points.size() > kGrowth * first_vertices) {
+      bs.stopped = "pass " + std::to_string(bs.passes) + " grew the mesh past " + std::to_string(kGrowth) +
+                   " times the first pass's " + std::to_string(first_vertices) + " vertices: not kept";
+      break;
+    }
+    if (!best || p.slivers < best->slivers) {
+      best = std::move(p);
+      stale = 0;
+    } else if (++stale >= kPatience) {
+      bs.stopped = std::to_string(kPatience) + " passes without fewer slivers than pass " + std::to_string(best->index);
+      break;
+    }
+    const std::vector<int>& targets = found.triangles;
+    if (targets.empty() && found.interior.empty()) break;
+    if (bs.passes >= o.max_sliver_passes) {
+      bs.stopped = "pass cap (" + std::to_string(o.max_sliver_passes) + ") reached";
+      break;
+    }
+    if (refined.capped) {
+      bs.stopped = "sink cap reached";
+      break;
+    }
+    if (boundary.points.size() >= boundary_cap) {
+      bs.stopped = "boundary vertex cap (" + std::to_string(cap) + " added) reached";
+      break;
+    }
+    const auto t2 = std::chrono::steady_clock::now();
+    Surface split = boundary;
+    if (!targets.empty()) {
+      // Refinement's rules also on a surface bisection protected (bisection's longest-edge
+      // splits cascade here: protection.hpp).
+      const ProtectionReport pr =
+          protect_by_refinement(split, boundary_cap - boundary.points.size(), delaunay_missing_faces, {}, targets);
+      if (pr.unprotected > 0 || (split.points.size() == boundary.points.size() && found.interior.empty())) {
+        bs.stopped = pr.unprotected > 0 ? "the split boundary could not be protected again: " + pr.summary()
+                                        : "no split point could be placed";
+        refined.seconds += since(t2);
+        break;
+      }
+    }
+    bs.triangles_split += targets.size();
+    bs.vertices_added += split.points.size() - boundary.points.size();
+    r.boundary = std::move(split);
+    const EquatorSpheres spheres(r.boundary.points, r.boundary.triangles, o.protecting);
+    kept.clear();
+    interior.insert(interior.end(), found.interior.begin(), found.interior.end());
+    for (const auto& z : interior) {
+      if (spheres.containing(z) >= 0) ++bs.sinks_dropped;
+      else kept.push_back(z);
+    }
+    refined.seconds += since(t2);
+    say("X pass " + std::to_string(bs.passes) + ": " + std::to_string(slivers) + " slivers; " +
+        std::to_string(targets.size()) + " boundary triangles split, " + std::to_string(found.interior.size()) +
+        " interior points (" + std::to_string(bs.vertices_added) + " boundary vertices added so far), " +
+        std::to_string(kept.size()) + " sinks kept");
+  }
+  r.boundary = std::move(best->boundary);
+  r.refine = std::move(best->refine);
+  r.refine.seconds = refined.seconds;  // (the time of every pass, the ones not kept included)
+  bs.triangles_split = best->triangles_split, bs.vertices_added = best->vertices_added;
+  r.R = std::move(best->R);
+  std::vector<Exact> nn2 = std::move(best->nn2);
+  std::optional<ExudationStage>& X = best->X;
+  bs.slivers_at_last_pass = best->slivers;
+  r.B = surface_row(r.boundary);
+  r.seconds_R = r.refine.seconds;
+  // I: the conforming Delaunay triangulation of B's vertices, outside removed (again when the
+  // boundary was split).
+  const size_t kept_pass = best->index;
+  if (kept_pass > 1) {
+    const DomainDelaunay initial(r.boundary, o.protecting);
+    r.initial = initial.initial_report();
+    r.I = initial.mesh();
+  }
+  r.seconds_I = r.initial.seconds;
   say("I: " + std::to_string(r.I.mesh.cells.size()) + " tetrahedra inside (" +
       std::to_string(r.initial.finite_cells) + " in the Delaunay triangulation)");
   r.valid_I = validate_stage(r.I);
   r.stats_I = stage_statistics(r.I, o.keep_cells);
-  // R: refinement by sink insertion.
-  RefineOptions ro;
-  ro.ratio = o.ratio;
-  ro.max_insertions = o.max_insertions;
-  ro.progress = o.progress;
-  r.refine = dd.refine(ro);
-  r.R = dd.mesh();
-  r.seconds_R = r.refine.seconds;
   say("R: " + std::to_string(r.refine.inserted) + " sinks inserted, " + std::to_string(r.R.mesh.cells.size()) +
-      " tetrahedra");
+      " tetrahedra" +
+      (bs.passes > 1 ? ", " + std::to_string(bs.vertices_added) + " boundary vertices added in " +
+                           std::to_string(bs.passes - 1) + " passes" + (bs.stopped.empty() ? "" : " (" + bs.stopped + ")")
+                     : std::string()));
   r.valid_R = validate_stage(r.R);
   r.stats_R = stage_statistics(r.R, o.keep_cells);
-  // X: sliver exudation with the boundary limits (X keeps R's points and boundary).
-  const std::vector<Exact> nn2 = dd.nearest_neighbour_distance2();
-  ExudationStage X = exudation_stage(r.R, EquatorSpheres(r.R.mesh.points, r.R.boundary, o.protecting), nn2, o);
-  r.X = std::move(X.mesh);
-  r.exude = std::move(X.exude);
-  r.stats_X = std::move(X.stats);
-  r.valid_X = std::move(X.valid);
-  r.limits = X.limits;
-  r.seconds_X = X.seconds;
+  evaluate_exudation_stage(*X, EquatorSpheres(r.R.mesh.points, r.R.boundary, o.protecting), nn2, o);
+  r.X = std::move(X->mesh);
+  r.exude = std::move(X->exude);
+  r.stats_X = std::move(X->stats);
+  r.valid_X = std::move(X->valid);
+  r.limits = X->limits;
+  r.seconds_X = X->seconds;
+  r.seconds_R += x_seconds - X->seconds;  // (the runs of X not kept)
   if (o.boundary_aware) {
     // X+ (beyond the paper): the same R, shifted protecting spheres.
     EquatorSpheres shifted(r.R.mesh.points, r.R.boundary, o.protecting);

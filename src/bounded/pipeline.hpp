@@ -32,6 +32,16 @@ struct PipelineOptions {
   ProtectingSphere protecting = ProtectingSphere::equator;  ///< protection: equator or pencil spheres (issue 16)
   ProtectionRule protection = ProtectionRule::automatic;    ///< protection: bisection, facet refinement, or bisection then refinement (issue 16)
   size_t max_insertions = 2000000; ///< R: sink cap
+  /// Beyond the experimental paper (issue 16): where X leaves a sliver, the boundary triangle
+  /// whose protecting sphere holds its circumcentre is split (its circumcentre inserted in its
+  /// facet by protect_by_refinement's rules, which then restore protection), else its boundary
+  /// facets, else its circumcentre is added as an interior point; then R and X run again,
+  /// keeping R's sinks outside the new protecting spheres.  Where the paper's X cannot reach:
+  /// a sliver whose vertices lie on the boundary, or whose vertices' weights are capped by
+  /// protecting spheres, cannot be exuded; the new point destroys it.  false: the paper's
+  /// pipeline (the boundary stays as protection left it).
+  bool refine_slivers = true;
+  size_t max_sliver_passes = 16;   ///< refine_slivers: cap on the runs of R and X
   bool keep_cells = false;         ///< keep per-cell measures (mesh files, figures)
   /// Beyond the paper: also run X from the same R with shifted protecting spheres
   /// (EquatorSpheres::shift_outward) and report it as X+ beside the paper's X.
@@ -82,17 +92,32 @@ struct ExudationStage {
   }
 };
 
+/// The refinement where X leaves slivers (PipelineOptions::refine_slivers).
+struct SliverRefinementReport {
+  size_t passes = 0;               ///< runs of R and X (1: no sliver was refined)
+  size_t slivers_at_last_pass = 0; ///< slivers in the X kept (proposed in doubles)
+  /// Slivers, all passes, by what was done: a triangle whose sphere holds the circumcentre split,
+  /// the cell's boundary facets split, its circumcentre added inside, or nothing.
+  size_t by_sphere = 0, by_facet = 0, by_interior_point = 0, untreated = 0;
+  size_t triangles_split = 0;      ///< triangles given to protect_by_refinement before the pass kept
+  size_t vertices_added = 0;       ///< boundary vertices they added (with the protection after them)
+  size_t sinks_dropped = 0;        ///< sinks of a pass not kept: inside a new protecting sphere
+  std::string stopped;             ///< why the splits stopped with slivers left ("" otherwise)
+};
+
 struct PipelineResult {
-  Surface input, boundary;  ///< as read; after protection (B)
+  Surface input, boundary;  ///< as read; after protection and R's boundary splits (B)
   ProtectionReport protection;
   InitialReport initial;
-  RefineReport refine;
+  RefineReport refine;  ///< all passes: rounds in order, sinks inserted summed; the last pass's bad_left
+  SliverRefinementReport sliver_refinement;
   exudation::ExudeResult exude;
   BoundedMesh I, R, X;
   SurfaceRow B;
   StageStatistics stats_I, stats_R, stats_X;
   StageValidation valid_I, valid_R, valid_X;
   WeightLimitsReport limits;
+  /// seconds_R: R, and with refine_slivers every pass but the kept run of X (in seconds_X).
   double seconds_B = 0, seconds_I = 0, seconds_R = 0, seconds_X = 0, seconds_total = 0;
   /// Beyond the paper (PipelineOptions::boundary_aware): X from the same R with shifted
   /// protecting spheres.
@@ -111,10 +136,13 @@ std::vector<Exact> boundary_weight_caps(const BoundedMesh& mesh, const EquatorSp
                                         const std::vector<Exact>& nn2, double omega0);
 
 /// X on R under the boundary limits of `spheres` (the paper's equator spheres, or shifted
-/// ones for X+), with its statistics, exact validation and the exact check of the limits and
-/// the Weight Property for every vertex.
+/// ones for X+), with (`evaluate`) its statistics, exact validation and the exact check of the
+/// limits and the Weight Property for every vertex.
 ExudationStage exudation_stage(const BoundedMesh& R, const EquatorSpheres& spheres, const std::vector<Exact>& nn2,
-                               const PipelineOptions& options);
+                               const PipelineOptions& options, bool evaluate = true);
+/// The statistics and exact checks of an exudation_stage run without them.
+void evaluate_exudation_stage(ExudationStage& x, const EquatorSpheres& spheres, const std::vector<Exact>& nn2,
+                              const PipelineOptions& options);
 
 /// Runs B -> I -> R -> X on a checked surface.  Throws SurfaceError when the boundary cannot
 /// be protected (the report says what is left).

@@ -1025,9 +1025,12 @@ std::optional<Vec3<double>> proper_midpoint(const Surface& s, const FacetMesh& f
 }  // namespace
 
 ProtectionReport protect_by_refinement(Surface& s, size_t max_points, const MissingFaces& missing_faces,
-                                       const std::function<void(const std::string&)>& progress) {
+                                       const std::function<void(const std::string&)>& progress,
+                                       const std::vector<int>& split_first) {
   ProtectionReport r;
   r.rule = ProtectionRule::refinement;
+  std::vector<std::pair<int, Triangle>> first;  // split_first with its corners before the flips
+  for (int t : split_first) first.push_back({t, s.triangles[t]});
   r.initial_vertices = s.points.size();
   r.initial_triangles = s.triangles.size();
   FacetMesh fm(s);
@@ -1064,7 +1067,11 @@ ProtectionReport protect_by_refinement(Surface& s, size_t max_points, const Miss
   for (;;) {
     const BoxGrid pg = point_grid(s.points);
     std::vector<std::pair<int, int>> bad = unprotected_in(s.points, pg, s.triangles);
-    if (r.rounds == 0) r.initial_unprotected = bad.size();
+    if (r.rounds == 0) {
+      r.initial_unprotected = bad.size();
+      for (const auto& [t, corners] : first)  // (one a flip changed is left out; listed twice: done once)
+        if (s.triangles[t] == corners) bad.push_back({t, -1});
+    }
     if (bad.empty() && missing_faces) {
       for (int t : missing_faces(s)) bad.push_back({t, -1});
       r.missing_faces = bad.size();

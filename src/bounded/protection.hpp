@@ -189,8 +189,14 @@ ProtectionReport protect(Surface& s, size_t max_splits, const MissingFaces& miss
 /// termination guarantee: Delaunay refinement's argument needs the input's angles between
 /// adjacent facets and segments to be at least 90 degrees; below that (sharp creases, small
 /// angles between input edges) a cascade is stopped by the cap, and the report says so.
+/// `split_first`: triangles of s that get their circumcentre (by the same rules) in the first
+/// round although they may be protected -- where the pipeline refines for a sliver
+/// (PipelineOptions::refine_slivers); the rounds after it restore protection.  (Bisection's
+/// longest-edge splits were tried for this on bisection-protected surfaces: they cascade, e.g.
+/// CGAL's pipe.off and sphere966.off could not be protected again.)
 ProtectionReport protect_by_refinement(Surface& s, size_t max_points, const MissingFaces& missing_faces = {},
-                                       const std::function<void(const std::string&)>& progress = {});
+                                       const std::function<void(const std::string&)>& progress = {},
+                                       const std::vector<int>& split_first = {});
 
 /// Certifies, exactly, that each boundary triangle is a face of the regular triangulation of
 /// the weighted vertices: a sphere orthogonal to its three weighted vertices with positive

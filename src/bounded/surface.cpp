@@ -670,6 +670,7 @@ Exact six_volume(const Surface& s) {
 }
 
 std::vector<int> side_of_surface(const Surface& s, const std::vector<Vec3<double>>& queries) {
+  if (queries.empty()) return {};
   const SM sm = to_surface_mesh(s);
   const CGAL::Side_of_triangle_mesh<SM, K> side(sm);
   std::vector<int> out;

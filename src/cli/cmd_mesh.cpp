@@ -26,6 +26,7 @@ struct MeshCliOptions {
   bool json = false, quiet = false, no_figure = false, boundary_aware = false;
   std::string protecting = "equator";
   std::string protection = "auto";
+  std::string sliver_refinement = "on";
 };
 
 int run_mesh(const MeshCliOptions& o) {
@@ -42,6 +43,9 @@ int run_mesh(const MeshCliOptions& o) {
   po.protecting = named_option(bounded::parse_protecting_sphere, o.protecting);
   po.protection = named_option(bounded::parse_protection_rule, o.protection);
   po.max_insertions = o.max_sinks;
+  if (o.sliver_refinement != "on" && o.sliver_refinement != "off")
+    throw InputError("--sliver-refinement: unknown value '" + o.sliver_refinement + "' (on | off)");
+  po.refine_slivers = o.sliver_refinement == "on";
   po.keep_cells = true;
   po.boundary_aware = o.boundary_aware;
   if (!o.quiet) po.progress = [](const std::string& s) { std::cerr << "mesh: " << s << "\n"; };
@@ -79,6 +83,11 @@ void declare_options(CLI::App& sub, MeshCliOptions& o) {
                  "midpoints only) | refinement (issue 16: Delaunay refinement of the surface's facets)")
       ->capture_default_str();
   sub.add_option("--max-sinks", o.max_sinks, "R: cap on inserted sinks")->capture_default_str();
+  sub.add_option("--sliver-refinement", o.sliver_refinement,
+                 "beyond the paper: on (where X leaves a sliver, split the boundary triangle whose protecting sphere "
+                 "holds its circumcentre, or add the circumcentre inside, and run R and X again) | off (the paper's "
+                 "pipeline)")
+      ->capture_default_str();
   sub.add_option("--out", o.out, "output directory")->capture_default_str();
   sub.add_flag("--no-figure", o.no_figure, "do not draw slivers.png");
   add_json_flag(sub, o.json, "print the JSON report");

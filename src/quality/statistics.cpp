@@ -31,7 +31,6 @@ constexpr double kDegreesPerRelative = 100;  // |d zeta| <= 81 delta degrees for
 constexpr double kAngleSlack = 1e-12;        // atan2 / degree conversion rounding, degrees
 constexpr std::array<double, 4> kRadiusEdge2Bounds{1, 4, 9, 100};
 constexpr std::array<int, 4> kZetaBounds{5, 10, 20, 40};
-constexpr int kSliverDegrees = 5;  // experimental paper, Section 4: a sliver has zeta < 5 deg
 
 // ---- exact values to double, through MPFR (128 bits, then rounded to nearest) ----
 

@@ -39,6 +39,9 @@
 
 namespace sliverkit::quality {
 
+/// Experimental paper, Section 4: a sliver has zeta < 5 degrees.
+inline constexpr int kSliverDegrees = 5;
+
 // The per-tetrahedron names of geometry/ are declared in quality by shape_taxonomy.hpp.
 
 using geometry::Exact;

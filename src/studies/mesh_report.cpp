@@ -81,6 +81,19 @@ bounded::PipelineResult mesh_pipeline(const std::string& surface, const bounded:
   }
 }
 
+nlohmann::json sliver_refinement_json(const bounded::SliverRefinementReport& s) {
+  return {{"passes", s.passes},
+          {"slivers_at_last_pass", s.slivers_at_last_pass},
+          {"by_sphere", s.by_sphere},
+          {"by_facet", s.by_facet},
+          {"by_interior_point", s.by_interior_point},
+          {"untreated", s.untreated},
+          {"triangles_split", s.triangles_split},
+          {"boundary_vertices_added", s.vertices_added},
+          {"sinks_dropped", s.sinks_dropped},
+          {"stopped", s.stopped}};
+}
+
 nlohmann::json mesh_report(const std::string& surface, const bounded::PipelineOptions& o, const PipelineResult& r) {
   using nlohmann::json;
   const auto stage = stage_json;
@@ -94,7 +107,8 @@ nlohmann::json mesh_report(const std::string& surface, const bounded::PipelineOp
           {"parameters", {{"ratio", o.ratio}, {"omega0", o.omega0}, {"criterion", exudation::to_string(o.criterion)},
                           {"order", exudation::to_string(o.order)}, {"check", exudation::to_string(o.check)},
                           {"seed", o.seed}, {"boundary_aware", o.boundary_aware},
-                          {"protecting_sphere", bounded::to_string(o.protecting)}}},
+                          {"protecting_sphere", bounded::to_string(o.protecting)},
+                          {"sliver_refinement", o.refine_slivers}}},
           {"B", {{"vertices", r.B.vertices}, {"triangles", r.B.triangles}, {"input_vertices", r.input.points.size()},
                  {"input_triangles", r.input.triangles.size()}, {"reoriented", r.input.reoriented},
                  {"protection", bounded::to_string(r.protection.rule)}, {"facet_points", r.protection.facet_points},
@@ -110,6 +124,7 @@ nlohmann::json mesh_report(const std::string& surface, const bounded::PipelineOp
           {"R_rounds", rounds},
           {"R_bad_left", r.refine.bad_left},
           {"R_capped", r.refine.capped},
+          {"sliver_refinement", sliver_refinement_json(r.sliver_refinement)},
           {"X", stage(r.X, r.stats_X, r.valid_X, r.seconds_X)},
           {"X_weights_changed", r.exude.changed},
           {"X_limits", limits_json(r.limits)},
@@ -128,6 +143,14 @@ std::string render_mesh_report(const std::string& surface, const PipelineResult&
   os << "# sliverkit mesh: " << surface << "\n\n";
   os << bounded::table_markdown(r) << "\n";
   os << r.protection.summary() << "\n";
+  if (r.sliver_refinement.passes > 1) {
+    const auto& s = r.sliver_refinement;
+    os << "sliver refinement (beyond the paper): " << s.passes - 1 << " passes of R and X after the first; "
+       << s.triangles_split << " boundary triangles split (" << s.vertices_added << " boundary vertices added), "
+       << s.by_interior_point << " interior points added, " << s.sinks_dropped << " sinks dropped; "
+       << s.slivers_at_last_pass << " slivers at the last pass" << (s.stopped.empty() ? "" : " (" + s.stopped + ")")
+       << "\n";
+  }
   os << "validation (exact): I " << (r.valid_I.ok() ? "ok" : "FAILED") << ", R " << (r.valid_R.ok() ? "ok" : "FAILED")
      << ", X " << (r.valid_X.ok() ? "ok" : "FAILED") << " (triangulation of the domain, every interior facet locally "
      << "regular, every boundary triangle certified a face); boundary limits: " << r.limits.violations

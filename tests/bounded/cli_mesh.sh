@@ -75,4 +75,16 @@ import json, sys
 d = json.load(open('$tmp/rule-$rule/report.json'))
 sys.exit(0 if d['ok'] and d['B']['protection'] == '$want' else 1)"
 done
+expect_error "unknown sliver refinement" "sliver-refinement: unknown value 'maybe'" mesh "$cube" --sliver-refinement maybe --out "$tmp/bad11"
+# --sliver-refinement: the parameter is reported, and off is the paper's pipeline (one pass)
+for v in on off; do
+  "$sk" mesh "$cube" --sliver-refinement "$v" --out "$tmp/sr-$v" --quiet --no-figure >/dev/null 2>&1
+  check "--sliver-refinement $v: exit 0" [ $? -eq 0 ]
+  check "--sliver-refinement $v: validated, reported" python3 -c "
+import json, sys
+d = json.load(open('$tmp/sr-$v/report.json'))
+ok = d['ok'] and d['parameters']['sliver_refinement'] == ('$v' == 'on') and d['sliver_refinement']['passes'] >= 1
+if '$v' == 'off': ok = ok and d['sliver_refinement']['passes'] == 1
+sys.exit(0 if ok else 1)"
+done
 exit $fail

@@ -18,37 +18,9 @@
 using namespace sliverkit;
 using bounded::Surface;
 using geometry::Vec3;
+using testing::largest_distance;
 
 namespace {
-
-/// Distance from x to triangle abc (double; brute-force oracle, independent of the kit).
-double distance_to_triangle(const Vec3<double>& x, const Vec3<double>& a, const Vec3<double>& b, const Vec3<double>& c) {
-  const auto seg = [&](const Vec3<double>& p, const Vec3<double>& q) {
-    const Vec3<double> d = q - p;
-    const double t = std::clamp(dot(x - p, d) / std::max(dot(d, d), 1e-300), 0.0, 1.0);
-    const Vec3<double> y{p.x + t * d.x, p.y + t * d.y, p.z + t * d.z};
-    return std::sqrt(squared_norm(x - y));
-  };
-  const Vec3<double> n = cross(b - a, c - a);
-  const double nn = dot(n, n);
-  const double h = dot(x - a, n) / nn;
-  const Vec3<double> y{x.x - h * n.x, x.y - h * n.y, x.z - h * n.z};  // projection on the plane
-  const bool inside = dot(cross(b - a, y - a), n) >= 0 && dot(cross(c - b, y - b), n) >= 0 && dot(cross(a - c, y - c), n) >= 0;
-  if (inside) return std::abs(h) * std::sqrt(nn);
-  return std::min({seg(a, b), seg(b, c), seg(c, a)});
-}
-
-/// The largest distance from a vertex of `after` to the surface `before`.
-double largest_distance(const Surface& before, const Surface& after) {
-  double worst = 0;
-  for (const auto& x : after.points) {
-    double d = INFINITY;
-    for (const auto& t : before.triangles)
-      d = std::min(d, distance_to_triangle(x, before.points[t[0]], before.points[t[1]], before.points[t[2]]));
-    worst = std::max(worst, d);
-  }
-  return worst;
-}
 
 double volume(const Surface& s) { return bounded::six_volume(s).get_d() / 6; }
 
