@@ -82,6 +82,7 @@ std::string duration(double s) { return s < 60 ? fmt(s, 1) + " s" : fmt(s / 60, 
 struct SliverTargets {
   std::vector<int> triangles;
   std::vector<Vec3<double>> interior;
+  size_t slivers = 0;  ///< cells of X below 5 degrees
 };
 SliverTargets sliver_targets(const BoundedMesh& X, const Surface& boundary, ProtectingSphere kind,
                              SliverRefinementReport* bs) {
@@ -95,13 +96,13 @@ SliverTargets sliver_targets(const BoundedMesh& X, const Surface& boundary, Prot
   }
   std::vector<int> targets;
   std::vector<Vec3<double>> candidates;
-  bs->slivers_at_last_pass = 0;
+  size_t slivers = 0;
   for (const auto& c : X.mesh.cells) {
     std::array<Vec3<double>, 4> v;
     for (int i = 0; i < 4; ++i) v[i] = pts[c.vertex[i]];
     const auto q = geometry::tetra_quality(v);
     if (q && q->min_dihedral_degrees(geometry::DihedralConvention::true_angle) >= quality::kSliverDegrees) continue;
-    ++bs->slivers_at_last_pass;
+    ++slivers;
     std::array<Vec3<Exact>, 4> e;
     for (int i = 0; i < 4; ++i) e[i] = exact(v[i]);
     const auto cs = geometry::circumsphere(e[0], e[1], e[2], e[3]);
@@ -134,7 +135,7 @@ SliverTargets sliver_targets(const BoundedMesh& X, const Surface& boundary, Prot
   }
   std::sort(targets.begin(), targets.end());
   targets.erase(std::unique(targets.begin(), targets.end()), targets.end());
-  SliverTargets out{std::move(targets), {}};
+  SliverTargets out{std::move(targets), {}, slivers};
   std::sort(candidates.begin(), candidates.end(), [](const Vec3<double>& a, const Vec3<double>& b) {
     return std::tie(a.x, a.y, a.z) < std::tie(b.x, b.y, b.z);
   });
@@ -241,8 +242,9 @@ PipelineResult run_pipeline(const Surface& input, const PipelineOptions& o) {
   auto t0 = std::chrono::steady_clock::now();
   r.boundary = input;
   const size_t cap = o.max_splits > 0 ? o.max_splits : 10 * input.triangles.size() + 1000;
+  FacetComplex complex;  // refinement's facets of r.boundary, for the sliver refinement's passes
   if (o.protection == ProtectionRule::refinement) {
-    r.protection = protect_by_refinement(r.boundary, cap, delaunay_missing_faces, o.progress);
+    r.protection = protect_by_refinement(r.boundary, cap, delaunay_missing_faces, o.progress, {}, &complex);
   } else {
     Surface bisected = r.boundary;
     r.protection = protect(bisected, cap, delaunay_missing_faces, o.progress, o.protecting);
@@ -252,7 +254,7 @@ PipelineResult run_pipeline(const Surface& input, const PipelineOptions& o) {
       // automatic: bisection reached its cap; refinement from the input surface instead.
       say(r.protection.summary() + "; protection by refinement instead");
       const size_t tried = r.protection.splits;
-      r.protection = protect_by_refinement(r.boundary, cap, delaunay_missing_faces, o.progress);
+      r.protection = protect_by_refinement(r.boundary, cap, delaunay_missing_faces, o.progress, {}, &complex);
       r.protection.bisection_tried = tried;
     }
   }
@@ -269,7 +271,9 @@ PipelineResult run_pipeline(const Surface& input, const PipelineOptions& o) {
   // One run of R and X; the pass with the fewest slivers (the first of them) is the result;
   // kPatience passes in a row without fewer slivers end the refinement.
   constexpr size_t kPatience = 6;
-  constexpr size_t kGrowth = 4;  // a pass whose mesh grew past kGrowth times the first's is not kept
+  // A pass whose mesh grew past kGrowth times the first's, and by more than kGrowthFloor vertices
+  // (small meshes may grow more: pipe.off's first pass has 160), is not kept.
+  constexpr size_t kGrowth = 4, kGrowthFloor = 20000;
   size_t first_vertices = 0;
   struct Pass {
     Surface boundary;
@@ -313,14 +317,16 @@ PipelineResult run_pipeline(const Surface& input, const PipelineOptions& o) {
       break;
     }
     const SliverTargets found = sliver_targets(p.X->mesh, p.boundary, o.protecting, &bs);
-    p.slivers = bs.slivers_at_last_pass;
+    p.slivers = found.slivers;
     const Surface boundary = p.boundary;
     std::vector<Vec3<double>> interior = dd.interior_points();
     const size_t slivers = p.slivers;
     if (bs.passes == 1) first_vertices = p.R.mesh.points.size();
-    if (p.R.mesh.points.size() > kGrowth * first_vertices) {
-      bs.stopped = "pass " + std::to_string(bs.passes) + " grew the mesh past " + std::to_string(kGrowth) +
-                   " times the first pass's " + std::to_string(first_vertices) + " vertices: not kept";
+    if (p.R.mesh.points.size() > std::max(kGrowth * first_vertices, first_vertices + kGrowthFloor)) {
+      bs.stopped = "pass " + std::to_string(bs.passes) + " (" + std::to_string(slivers) + " slivers) grew the mesh to " +
+                   std::to_string(p.R.mesh.points.size()) + " vertices, past " + std::to_string(kGrowth) +
+                   " times the first pass's " + std::to_string(first_vertices) + " and " +
+                   std::to_string(kGrowthFloor) + " more: not kept";
       break;
     }
     if (!best || p.slivers < best->slivers) {
@@ -348,15 +354,17 @@ PipelineResult run_pipeline(const Surface& input, const PipelineOptions& o) {
     Surface split = boundary;
     if (!targets.empty()) {
       // Refinement's rules also on a surface bisection protected (bisection's longest-edge
-      // splits cascade here: protection.hpp).
-      const ProtectionReport pr =
-          protect_by_refinement(split, boundary_cap - boundary.points.size(), delaunay_missing_faces, {}, targets);
+      // splits cascade here: protection.hpp), on the facets protection refined (FacetComplex).
+      FacetComplex next = complex;
+      const ProtectionReport pr = protect_by_refinement(split, boundary_cap - boundary.points.size(),
+                                                        delaunay_missing_faces, {}, targets, &next);
       if (pr.unprotected > 0 || (split.points.size() == boundary.points.size() && found.interior.empty())) {
         bs.stopped = pr.unprotected > 0 ? "the split boundary could not be protected again: " + pr.summary()
                                         : "no split point could be placed";
         refined.seconds += since(t2);
         break;
       }
+      complex = std::move(next);
     }
     bs.triangles_split += targets.size();
     bs.vertices_added += split.points.size() - boundary.points.size();
@@ -381,13 +389,13 @@ PipelineResult run_pipeline(const Surface& input, const PipelineOptions& o) {
   r.R = std::move(best->R);
   std::vector<Exact> nn2 = std::move(best->nn2);
   std::optional<ExudationStage>& X = best->X;
-  bs.slivers_at_last_pass = best->slivers;
+  bs.slivers_kept = best->slivers;
+  bs.kept_pass = best->index;
   r.B = surface_row(r.boundary);
   r.seconds_R = r.refine.seconds;
   // I: the conforming Delaunay triangulation of B's vertices, outside removed (again when the
   // boundary was split).
-  const size_t kept_pass = best->index;
-  if (kept_pass > 1) {
+  if (bs.kept_pass > 1) {
     const DomainDelaunay initial(r.boundary, o.protecting);
     r.initial = initial.initial_report();
     r.I = initial.mesh();

@@ -95,7 +95,8 @@ struct ExudationStage {
 /// The refinement where X leaves slivers (PipelineOptions::refine_slivers).
 struct SliverRefinementReport {
   size_t passes = 0;               ///< runs of R and X (1: no sliver was refined)
-  size_t slivers_at_last_pass = 0; ///< slivers in the X kept (proposed in doubles)
+  size_t kept_pass = 0;            ///< the pass whose R and X are the result (1: the paper's pipeline)
+  size_t slivers_kept = 0;         ///< slivers in its X (proposed in doubles)
   /// Slivers, all passes, by what was done: a triangle whose sphere holds the circumcentre split,
   /// the cell's boundary facets split, its circumcentre added inside, or nothing.
   size_t by_sphere = 0, by_facet = 0, by_interior_point = 0, untreated = 0;

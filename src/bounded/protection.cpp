@@ -773,7 +773,16 @@ std::uint64_t edge_key(int a, int b) {
 /// the union of each facet's triangles stays the input facet (up to the rounding of new points).
 class FacetMesh {
  public:
-  explicit FacetMesh(Surface& s) : s_(s) {
+  /// The facets of `given` when it is not empty (one per triangle of s), else found from s.
+  FacetMesh(Surface& s, const FacetComplex& given) : s_(s) {
+    if (!given.empty()) {
+      if (given.facet.size() != s.triangles.size())
+        throw std::logic_error("protect_by_refinement: the facet complex does not label the surface's triangles");
+      facet_ = given.facet;
+      normal_ = given.normal;
+      for (size_t t = 0; t < s.triangles.size(); ++t) attach(static_cast<int>(t));
+      return;
+    }
     facet_.assign(s.triangles.size(), -1);
     for (size_t t = 0; t < s.triangles.size(); ++t) attach(static_cast<int>(t));
     // Facets: union of neighbours that are exactly coplanar with the same orientation.
@@ -810,6 +819,7 @@ class FacetMesh {
   }
   size_t facets() const { return normal_.size(); }
   int facet(int t) const { return facet_[t]; }
+  FacetComplex complex(size_t input_vertices) const { return {facet_, normal_, input_vertices}; }
   const Vec3<double>& normal(int f) const { return normal_[f]; }
 
   /// The triangle across edge ab from t, or -1.
@@ -1026,14 +1036,17 @@ std::optional<Vec3<double>> proper_midpoint(const Surface& s, const FacetMesh& f
 
 ProtectionReport protect_by_refinement(Surface& s, size_t max_points, const MissingFaces& missing_faces,
                                        const std::function<void(const std::string&)>& progress,
-                                       const std::vector<int>& split_first) {
+                                       const std::vector<int>& split_first, FacetComplex* complex) {
   ProtectionReport r;
   r.rule = ProtectionRule::refinement;
   std::vector<std::pair<int, Triangle>> first;  // split_first with its corners before the flips
   for (int t : split_first) first.push_back({t, s.triangles[t]});
   r.initial_vertices = s.points.size();
   r.initial_triangles = s.triangles.size();
-  FacetMesh fm(s);
+  const bool continued = complex && !complex->empty();
+  // The input's vertices (concentric shells): the first call's, on a continued call.
+  const size_t input_vertices = continued ? complex->input_vertices : s.points.size();
+  FacetMesh fm(s, continued ? *complex : FacetComplex{});
   r.facets = fm.facets();
   fm.set_flip_budget(std::numeric_limits<size_t>::max());
   // The facets' triangulations made Delaunay first (Lawson: no vertex added).
@@ -1057,7 +1070,7 @@ ProtectionReport protect_by_refinement(Surface& s, size_t max_points, const Miss
   // A split of subsegment ab at its midpoint; false when the midpoint is no proper split.
   const auto split = [&](int a, int b) {
     if (!fm.has_edge(a, b)) return true;  // already split this round
-    const auto m = proper_midpoint(s, fm, a, b, r.initial_vertices);
+    const auto m = proper_midpoint(s, fm, a, b, input_vertices);
     if (!m || taken(*m)) return false;
     fm.set_flip_budget(16 * s.triangles.size() + 1024);
     fm.split_edge(a, b, new_vertex(*m));
@@ -1161,9 +1174,10 @@ ProtectionReport protect_by_refinement(Surface& s, size_t max_points, const Miss
   r.flips = fm.flips() - r.planar_flips;
   if (r.unprotected == 0 && (added() > 0 || fm.flips() > 0)) {  // (unprotected: the caller refuses it with the summary)
     const bool reoriented = s.reoriented;
-    s = check_surface(std::move(s));
+    s = check_surface(std::move(s));  // (keeps the triangles' order: their facets stay theirs)
     s.reoriented = reoriented;
   }
+  if (complex && r.unprotected == 0) *complex = fm.complex(input_vertices);
   return r;
 }
 

@@ -194,9 +194,24 @@ ProtectionReport protect(Surface& s, size_t max_splits, const MissingFaces& miss
 /// (PipelineOptions::refine_slivers); the rounds after it restore protection.  (Bisection's
 /// longest-edge splits were tried for this on bisection-protected surfaces: they cascade, e.g.
 /// CGAL's pipe.off and sphere966.off could not be protected again.)
+/// `complex`: the piecewise linear complex a call refines, kept for the next call on its
+/// result.  Empty on entry: the facets are found from s (as above) and s's vertices are the
+/// input's; on return (when protection succeeded) it holds every triangle's facet, the facets'
+/// normals and the input's vertex count, so that a later call on the refined surface (the
+/// sliver refinement's passes) refines the same facets, subsegments and concentric shells.
+/// Without it, a second call would take the refined surface as its input: a point inserted in
+/// a facet is rounded off its plane, every triangle around it becomes a facet of its own, and
+/// the new edges, subsegments meeting at small angles, cascade (CGAL's hog_small reached the
+/// vertex cap after 41,000 points).
+struct FacetComplex {
+  std::vector<int> facet;            ///< per triangle of the surface
+  std::vector<Vec3<double>> normal;  ///< per facet
+  size_t input_vertices = 0;         ///< the surface's first vertices are the input's
+  bool empty() const { return facet.empty(); }
+};
 ProtectionReport protect_by_refinement(Surface& s, size_t max_points, const MissingFaces& missing_faces = {},
                                        const std::function<void(const std::string&)>& progress = {},
-                                       const std::vector<int>& split_first = {});
+                                       const std::vector<int>& split_first = {}, FacetComplex* complex = nullptr);
 
 /// Certifies, exactly, that each boundary triangle is a face of the regular triangulation of
 /// the weighted vertices: a sphere orthogonal to its three weighted vertices with positive

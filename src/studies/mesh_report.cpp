@@ -83,7 +83,8 @@ bounded::PipelineResult mesh_pipeline(const std::string& surface, const bounded:
 
 nlohmann::json sliver_refinement_json(const bounded::SliverRefinementReport& s) {
   return {{"passes", s.passes},
-          {"slivers_at_last_pass", s.slivers_at_last_pass},
+          {"kept_pass", s.kept_pass},
+          {"slivers_kept", s.slivers_kept},
           {"by_sphere", s.by_sphere},
           {"by_facet", s.by_facet},
           {"by_interior_point", s.by_interior_point},
@@ -145,11 +146,12 @@ std::string render_mesh_report(const std::string& surface, const PipelineResult&
   os << r.protection.summary() << "\n";
   if (r.sliver_refinement.passes > 1) {
     const auto& s = r.sliver_refinement;
-    os << "sliver refinement (beyond the paper): " << s.passes - 1 << " passes of R and X after the first; "
-       << s.triangles_split << " boundary triangles split (" << s.vertices_added << " boundary vertices added), "
-       << s.by_interior_point << " interior points added, " << s.sinks_dropped << " sinks dropped; "
-       << s.slivers_at_last_pass << " slivers at the last pass" << (s.stopped.empty() ? "" : " (" + s.stopped + ")")
-       << "\n";
+    os << "sliver refinement (beyond the paper): " << s.passes << " passes of R and X, pass " << s.kept_pass
+       << " kept (" << s.slivers_kept << " slivers; before it " << s.triangles_split << " boundary triangles split, "
+       << s.vertices_added << " boundary vertices added); slivers of all passes: " << s.by_sphere
+       << " by a protecting sphere, " << s.by_facet << " by their boundary facets, " << s.by_interior_point
+       << " by an interior point, " << s.untreated << " untreated; " << s.sinks_dropped << " sinks dropped"
+       << (s.stopped.empty() ? "" : "; " + s.stopped) << "\n";
   }
   os << "validation (exact): I " << (r.valid_I.ok() ? "ok" : "FAILED") << ", R " << (r.valid_R.ok() ? "ok" : "FAILED")
      << ", X " << (r.valid_X.ok() ? "ok" : "FAILED") << " (triangulation of the domain, every interior facet locally "

@@ -71,7 +71,7 @@ TEST_CASE("bounded: refinement where X leaves slivers removes them, keeps the su
     CHECK(paper.boundary.points.size() == paper.B.vertices);
     // Its first pass is the paper's pipeline, and the pass kept has the fewest slivers.
     CHECK(slivers(r) <= slivers(paper));
-    CHECK(static_cast<long>(sr.slivers_at_last_pass) == slivers(r));  // the proposal agrees with the statistics
+    CHECK(static_cast<long>(sr.slivers_kept) == slivers(r));  // the proposal agrees with the statistics
     if (slivers(paper) == 0) {
       CHECK(sr.passes == 1);
       CHECK(r.X.mesh.points == paper.X.mesh.points);
