@@ -84,10 +84,10 @@ struct SliverTargets {
   std::vector<Vec3<double>> interior;
   size_t slivers = 0;  ///< cells of X below 5 degrees
 };
-SliverTargets sliver_targets(const BoundedMesh& X, const Surface& boundary, ProtectingSphere kind,
+/// `spheres`: X's protecting spheres (those of R, whose points X keeps).
+SliverTargets sliver_targets(const BoundedMesh& X, const Surface& boundary, const EquatorSpheres& spheres,
                              SliverRefinementReport* bs) {
   const auto& pts = X.mesh.points;
-  const EquatorSpheres spheres(pts, X.boundary, kind);
   std::map<std::array<int, 3>, int> face;
   for (size_t f = 0; f < X.boundary.size(); ++f) {
     std::array<int, 3> k = X.boundary[f];
@@ -308,7 +308,9 @@ PipelineResult run_pipeline(const Surface& input, const PipelineOptions& o) {
     p.R = dd.mesh();
     p.nn2 = dd.nearest_neighbour_distance2();
     // (Validated and measured once, for the pass kept.)
-    p.X = exudation_stage(p.R, EquatorSpheres(p.R.mesh.points, p.R.boundary, o.protecting), p.nn2, o, false);
+    // (Refers to p.R's points: used only before p is moved below.)
+    const EquatorSpheres spheres(p.R.mesh.points, p.R.boundary, o.protecting);
+    p.X = exudation_stage(p.R, spheres, p.nn2, o, false);
     refined.seconds += since(t1) - p.X->seconds;
     x_seconds += p.X->seconds;
     p.refine = refined;
@@ -316,7 +318,7 @@ PipelineResult run_pipeline(const Surface& input, const PipelineOptions& o) {
       best = std::move(p);
       break;
     }
-    const SliverTargets found = sliver_targets(p.X->mesh, p.boundary, o.protecting, &bs);
+    const SliverTargets found = sliver_targets(p.X->mesh, p.boundary, spheres, &bs);
     p.slivers = found.slivers;
     const Surface boundary = p.boundary;
     std::vector<Vec3<double>> interior = dd.interior_points();
@@ -369,11 +371,11 @@ PipelineResult run_pipeline(const Surface& input, const PipelineOptions& o) {
     bs.triangles_split += targets.size();
     bs.vertices_added += split.points.size() - boundary.points.size();
     r.boundary = std::move(split);
-    const EquatorSpheres spheres(r.boundary.points, r.boundary.triangles, o.protecting);
+    const EquatorSpheres split_spheres(r.boundary.points, r.boundary.triangles, o.protecting);
     kept.clear();
     interior.insert(interior.end(), found.interior.begin(), found.interior.end());
     for (const auto& z : interior) {
-      if (spheres.containing(z) >= 0) ++bs.sinks_dropped;
+      if (split_spheres.containing(z) >= 0) ++bs.sinks_dropped;
       else kept.push_back(z);
     }
     refined.seconds += since(t2);
