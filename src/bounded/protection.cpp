@@ -775,16 +775,15 @@ class FacetMesh {
  public:
   /// The facets of `given` when it is not empty (one per triangle of s), else found from s.
   FacetMesh(Surface& s, const FacetComplex& given) : s_(s) {
-    if (!given.empty()) {
-      if (given.facet.size() != s.triangles.size())
-        throw std::logic_error("protect_by_refinement: the facet complex does not label the surface's triangles");
-      facet_ = given.facet;
-      normal_ = given.normal;
-      for (size_t t = 0; t < s.triangles.size(); ++t) attach(static_cast<int>(t));
-      return;
-    }
+    if (!given.empty() && given.facet.size() != s.triangles.size())
+      throw std::logic_error("protect_by_refinement: the facet complex does not label the surface's triangles");
     facet_.assign(s.triangles.size(), -1);
     for (size_t t = 0; t < s.triangles.size(); ++t) attach(static_cast<int>(t));
+    if (!given.empty()) {
+      facet_ = given.facet;
+      normal_ = given.normal;
+      return;
+    }
     // Facets: union of neighbours that are exactly coplanar with the same orientation.
     std::vector<int> parent(s.triangles.size());
     for (size_t t = 0; t < parent.size(); ++t) parent[t] = static_cast<int>(t);
@@ -1043,10 +1042,11 @@ ProtectionReport protect_by_refinement(Surface& s, size_t max_points, const Miss
   for (int t : split_first) first.push_back({t, s.triangles[t]});
   r.initial_vertices = s.points.size();
   r.initial_triangles = s.triangles.size();
-  const bool continued = complex && !complex->empty();
+  static const FacetComplex none;
+  const FacetComplex& given = complex ? *complex : none;
   // The input's vertices (concentric shells): the first call's, on a continued call.
-  const size_t input_vertices = continued ? complex->input_vertices : s.points.size();
-  FacetMesh fm(s, continued ? *complex : FacetComplex{});
+  const size_t input_vertices = given.empty() ? s.points.size() : given.input_vertices;
+  FacetMesh fm(s, given);
   r.facets = fm.facets();
   fm.set_flip_budget(std::numeric_limits<size_t>::max());
   // The facets' triangulations made Delaunay first (Lawson: no vertex added).

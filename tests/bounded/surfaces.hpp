@@ -86,13 +86,11 @@ inline Surface torus(int nu, int nv, std::uint64_t seed, double R = 1.0, double 
 
 /// The first torus(nu, nv, seed + k, R, r, jitter), k = 0, 1, ..., that the kit's surface
 /// checks accept, checked (a third of a step of jitter can fold a triangle over: seed 3
-/// self-intersects).  k tells which was taken.
-inline Surface valid_torus(int nu, int nv, std::uint64_t seed, double R, double r, double jitter, int* k = nullptr) {
+/// self-intersects).
+inline Surface valid_torus(int nu, int nv, std::uint64_t seed, double R, double r, double jitter) {
   for (int i = 0;; ++i) {
     try {
-      Surface s = bounded::check_surface(torus(nu, nv, seed + i, R, r, jitter));
-      if (k) *k = i;
-      return s;
+      return bounded::check_surface(torus(nu, nv, seed + i, R, r, jitter));
     } catch (const bounded::SurfaceError&) {
       if (i == 100) throw;
     }

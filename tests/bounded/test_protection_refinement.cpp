@@ -166,6 +166,6 @@ TEST_CASE("bounded: a continued protection by refinement refines the first call'
   REQUIRE(next.facet.size() == again.triangles.size());
   CHECK(next.input_vertices == input.points.size());
   CHECK(largest_off_plane(again, next) <= 1e-12);
-  // The first vertices and triangles' facets are kept where the triangles are.
+  // The earlier vertices are kept, in their order.
   CHECK(std::equal(s.points.begin(), s.points.end(), again.points.begin()));
 }

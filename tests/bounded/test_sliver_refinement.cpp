@@ -39,11 +39,12 @@ std::vector<std::pair<std::string, Surface>> hard_surfaces(std::uint64_t seed) {
   std::vector<std::pair<std::string, Surface>> out{{"jittered torus", testing::torus(30, 12, seed, 1.0, 0.35, 0.2)}};
   size_t found = 0;
   for (std::uint64_t k = 0; k < 30 && found < 2; ++k) {
-    const Surface s = bounded::check_surface(testing::torus(30, 12, seed + k, 1.0, 0.35, 0.3));
+    Surface s;
     try {
+      s = bounded::check_surface(testing::torus(30, 12, seed + k, 1.0, 0.35, 0.3));
       if (slivers(run(s, false, seed)) == 0) continue;
     } catch (const bounded::SurfaceError&) {
-      continue;  // not protected (issue 16)
+      continue;  // self-intersecting, or not protected (issue 16)
     }
     out.push_back({"jittered torus, seed + " + std::to_string(k), s});
     ++found;
