@@ -129,6 +129,7 @@ endforeach()
 # ---- data sets (experiments/make_datasets.cpp, experiments/DATASETS.md; CGAL only) ----
 add_executable(make_datasets ${CMAKE_SOURCE_DIR}/experiments/make_datasets.cpp)
 target_link_libraries(make_datasets PRIVATE CGAL::CGAL)
+target_include_directories(make_datasets PRIVATE ${SLIVERKIT_FLOOR_ROOT}/bounded)  # bounded/remesh_features.hpp
 
 # ---- tests ----
 enable_testing()

@@ -72,6 +72,8 @@
 #include <CGAL/AABB_tree.h>
 #include <CGAL/Delaunay_triangulation_3.h>
 
+#include "bounded/remesh_features.hpp"
+
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -514,38 +516,16 @@ struct RemeshResult {
   std::size_t sharp_edges = 0, corners = 0;
 };
 
-/// One isotropic remeshing of `input` (a copy) at edge length h.
+/// One isotropic remeshing of `input` (a copy) at edge length h, sharp edges kept
+/// (src/bounded/remesh_features.hpp, the rule `sliverkit mesh --remesh` uses too).
 RemeshResult remesh_once(const Mesh& input, double h, const RemeshParams& p) {
   RemeshResult r;
   r.mesh = input;
   r.edge_length = h;
-  Mesh& m = r.mesh;
-  auto ecm = m.add_property_map<edge_descriptor, bool>("e:sharp", false).first;
-  auto vcm = m.add_property_map<vertex_descriptor, bool>("v:corner", false).first;
-  if (p.sharp_angle > 0) {
-    PMP::detect_sharp_edges(m, p.sharp_angle, ecm);
-    std::map<vertex_descriptor, int> degree;
-    for (edge_descriptor e : edges(m))
-      if (get(ecm, e)) {
-        ++r.sharp_edges;
-        ++degree[source(halfedge(e, m), m)];
-        ++degree[target(halfedge(e, m), m)];
-      }
-    for (const auto& [v, d] : degree)
-      if (d != 2) {  // the end or a branching of a sharp polyline: fixed
-        put(vcm, v, true);
-        ++r.corners;
-      }
-  }
-  PMP::isotropic_remeshing(faces(m), h, m,
-                           CGAL::parameters::number_of_iterations(p.iterations)
-                               .number_of_relaxation_steps(p.relaxation_steps)
-                               .protect_constraints(false)
-                               .edge_is_constrained_map(ecm)
-                               .vertex_is_constrained_map(vcm));
-  m.remove_property_map(ecm);
-  m.remove_property_map(vcm);
-  m.collect_garbage();
+  const auto kept = sliverkit::bounded::remesh_keeping_features(r.mesh, h, p.sharp_angle, p.iterations,
+                                                                p.relaxation_steps);
+  r.sharp_edges = kept.sharp_edges;
+  r.corners = kept.corners;
   return r;
 }
 

@@ -237,11 +237,19 @@ PipelineResult run_pipeline(const Surface& input, const PipelineOptions& o) {
   const auto t_all = std::chrono::steady_clock::now();
   resources::check_memory("the input surface", input.points.size(), resources::PeakPerVertex::bounded_mesh);
   PipelineResult r;
-  r.input = input;
+  if (o.remesh) {
+    RemeshReport rr;
+    r.input = remesh(input, *o.remesh, rr);
+    r.remesh = rr;
+    say(rr.summary());
+    resources::check_memory("the remeshed surface", r.input.points.size(), resources::PeakPerVertex::bounded_mesh);
+  } else {
+    r.input = input;
+  }
   // B: protection.
   auto t0 = std::chrono::steady_clock::now();
-  r.boundary = input;
-  const size_t cap = o.max_splits > 0 ? o.max_splits : 10 * input.triangles.size() + 1000;
+  r.boundary = r.input;
+  const size_t cap = o.max_splits > 0 ? o.max_splits : 10 * r.input.triangles.size() + 1000;
   FacetComplex complex;  // refinement's facets of r.boundary, for the sliver refinement's passes
   if (o.protection == ProtectionRule::refinement) {
     r.protection = protect_by_refinement(r.boundary, cap, delaunay_missing_faces, o.progress, {}, &complex);

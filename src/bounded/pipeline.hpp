@@ -9,6 +9,7 @@
 #pragma once
 #include "bounded/delaunay.hpp"
 #include "bounded/protection.hpp"
+#include "bounded/remesh.hpp"
 #include "bounded/surface.hpp"
 #include "exudation/exude.hpp"
 #include "quality/statistics.hpp"
@@ -46,6 +47,9 @@ struct PipelineOptions {
   /// Beyond the paper: also run X from the same R with shifted protecting spheres
   /// (EquatorSpheres::shift_outward) and report it as X+ beside the paper's X.
   bool boundary_aware = false;
+  /// Not the surface as given (issue 16): replace it first by CGAL's isotropic remeshing with
+  /// its sharp edges kept (remesh.hpp); the report says so and how far the two surfaces lie.
+  std::optional<RemeshOptions> remesh;
   std::function<void(const std::string&)> progress;
 };
 
@@ -107,7 +111,8 @@ struct SliverRefinementReport {
 };
 
 struct PipelineResult {
-  Surface input, boundary;  ///< as read; after protection and R's boundary splits (B)
+  Surface input, boundary;  ///< as read (remeshed with PipelineOptions::remesh); after protection and R's boundary splits (B)
+  std::optional<RemeshReport> remesh;  ///< PipelineOptions::remesh: what the remeshing did
   ProtectionReport protection;
   InitialReport initial;
   RefineReport refine;  ///< all passes: rounds in order, sinks inserted summed; the last pass's bad_left
@@ -145,8 +150,9 @@ ExudationStage exudation_stage(const BoundedMesh& R, const EquatorSpheres& spher
 void evaluate_exudation_stage(ExudationStage& x, const EquatorSpheres& spheres, const std::vector<Exact>& nn2,
                               const PipelineOptions& options);
 
-/// Runs B -> I -> R -> X on a checked surface.  Throws SurfaceError when the boundary cannot
-/// be protected (the report says what is left).
+/// Runs B -> I -> R -> X on a checked surface (remeshed first with options.remesh).  Throws
+/// SurfaceError when the boundary cannot be protected (the report says what is left) or the
+/// remeshing gives an invalid surface.
 PipelineResult run_pipeline(const Surface& input, const PipelineOptions& options);
 
 /// Statistics of a bounded mesh, interior and next-to-the-boundary apart.

@@ -27,6 +27,8 @@ struct MeshCliOptions {
   std::string protecting = "equator";
   std::string protection = "auto";
   std::string sliver_refinement = "on";
+  bool remesh = false;
+  double remesh_edge_length = 0, remesh_sharp_angle = 60;
 };
 
 int run_mesh(const MeshCliOptions& o) {
@@ -48,6 +50,7 @@ int run_mesh(const MeshCliOptions& o) {
   po.refine_slivers = o.sliver_refinement == "on";
   po.keep_cells = true;
   po.boundary_aware = o.boundary_aware;
+  if (o.remesh) po.remesh = bounded::RemeshOptions{o.remesh_edge_length, o.remesh_sharp_angle};
   if (!o.quiet) po.progress = [](const std::string& s) { std::cerr << "mesh: " << s << "\n"; };
   const PipelineResult r = studies::mesh_pipeline(o.surface, po);
   const nlohmann::json j = studies::mesh_report(o.surface, po, r);
@@ -94,6 +97,17 @@ void declare_options(CLI::App& sub, MeshCliOptions& o) {
   add_quiet_flag(sub, o.quiet);
   sub.add_flag("--boundary-aware", o.boundary_aware,
                "beyond the paper: also exude R with protecting spheres shifted outward (X+)");
+  CLI::Option* remesh = sub.add_flag("--remesh", o.remesh,
+               "not the surface as given: replace it first by CGAL's isotropic remeshing with its sharp edges kept "
+               "(the report says so, and how far the remeshed surface lies from the input)");
+  sub.add_option("--remesh-edge-length", o.remesh_edge_length,
+                 "--remesh: target edge length (0: the input's mean edge length)")
+      ->capture_default_str()
+      ->needs(remesh);
+  sub.add_option("--remesh-sharp-angle", o.remesh_sharp_angle,
+                 "--remesh: keep the edges whose face normals are more than this many degrees apart (0: none)")
+      ->capture_default_str()
+      ->needs(remesh);
 }
 
 OptionsCommand<MeshCliOptions> reg{

@@ -95,6 +95,18 @@ nlohmann::json sliver_refinement_json(const bounded::SliverRefinementReport& s) 
           {"stopped", s.stopped}};
 }
 
+namespace {
+nlohmann::json remesh_json(const std::optional<bounded::RemeshReport>& r) {
+  if (!r) return nullptr;
+  return {{"input_vertices", r->input_vertices}, {"input_triangles", r->input_triangles},
+          {"vertices", r->vertices}, {"triangles", r->triangles},
+          {"edge_length", r->edge_length}, {"sharp_angle_deg", r->sharp_angle},
+          {"sharp_edges", r->sharp_edges}, {"corners", r->corners},
+          {"max_distance", r->max_distance}, {"bbox_diagonal", r->bbox_diagonal},
+          {"volume_change", r->volume_change}, {"seconds", r->seconds}};
+}
+}  // namespace
+
 nlohmann::json mesh_report(const std::string& surface, const bounded::PipelineOptions& o, const PipelineResult& r) {
   using nlohmann::json;
   const auto stage = stage_json;
@@ -110,6 +122,7 @@ nlohmann::json mesh_report(const std::string& surface, const bounded::PipelineOp
                           {"seed", o.seed}, {"boundary_aware", o.boundary_aware},
                           {"protecting_sphere", bounded::to_string(o.protecting)},
                           {"sliver_refinement", o.refine_slivers}}},
+          {"remesh", remesh_json(r.remesh)},
           {"B", {{"vertices", r.B.vertices}, {"triangles", r.B.triangles}, {"input_vertices", r.input.points.size()},
                  {"input_triangles", r.input.triangles.size()}, {"reoriented", r.input.reoriented},
                  {"protection", bounded::to_string(r.protection.rule)}, {"facet_points", r.protection.facet_points},
@@ -143,6 +156,7 @@ std::string render_mesh_report(const std::string& surface, const PipelineResult&
   std::ostringstream os;
   os << "# sliverkit mesh: " << surface << "\n\n";
   os << bounded::table_markdown(r) << "\n";
+  if (r.remesh) os << r.remesh->summary() << "\n";
   os << r.protection.summary() << "\n";
   if (r.sliver_refinement.passes > 1) {
     const auto& s = r.sliver_refinement;
