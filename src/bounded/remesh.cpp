@@ -91,7 +91,8 @@ std::string RemeshReport::summary() const {
   std::ostringstream os;
   os << "remeshed (--remesh: CGAL's isotropic remeshing, not the surface as given): " << input_vertices
      << " vertices, " << input_triangles << " triangles -> " << vertices << " vertices, " << triangles
-     << " triangles at edge length " << fmt(edge_length) << "; " << sharp_edges << " sharp edges (normals over "
+     << " triangles at edge length " << fmt(edge_length)
+     << (edge_factor > 0 ? " (" + fmt(edge_factor) + " x the input's mean edge length)" : std::string()) << "; " << sharp_edges << " sharp edges (normals over "
      << fmt(sharp_angle) << " deg apart) kept, " << corners << " corners fixed; distance to the input up to "
      << fmt(max_distance) << " (" << fmt(bbox_diagonal > 0 ? max_distance / bbox_diagonal : 0)
      << " of the bounding box diagonal), volume changed by " << fmt(100 * volume_change) << "%; " << fmt(seconds)
@@ -102,6 +103,8 @@ std::string RemeshReport::summary() const {
 Surface remesh(const Surface& input, const RemeshOptions& o, RemeshReport& r) {
   if (!std::isfinite(o.edge_length) || o.edge_length < 0)
     throw SurfaceError("remeshing: the edge length must be a finite number >= 0 (0: the input's mean edge length)");
+  if (!std::isfinite(o.edge_factor) || o.edge_factor <= 0)
+    throw SurfaceError("remeshing: the edge factor must be a finite number > 0");
   if (!std::isfinite(o.sharp_angle) || o.sharp_angle < 0 || o.sharp_angle >= 180)
     throw SurfaceError("remeshing: the sharp angle must be in [0, 180) degrees");
   if (o.iterations == 0) throw SurfaceError("remeshing: at least one iteration is needed");
@@ -109,8 +112,9 @@ Surface remesh(const Surface& input, const RemeshOptions& o, RemeshReport& r) {
   r = RemeshReport{};
   r.input_vertices = input.points.size();
   r.input_triangles = input.triangles.size();
-  r.edge_length = o.edge_length > 0 ? o.edge_length : mean_edge_length(input);
+  r.edge_length = o.edge_length > 0 ? o.edge_length : o.edge_factor * mean_edge_length(input);
   r.sharp_angle = o.sharp_angle;
+  r.edge_factor = o.edge_length > 0 ? 0 : o.edge_factor;
   const SM before = mesh_of(input);
   SM after = before;
   const FeatureCounts kept =

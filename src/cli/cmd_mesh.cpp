@@ -28,7 +28,7 @@ struct MeshCliOptions {
   std::string protection = "auto";
   std::string sliver_refinement = "on";
   bool remesh = false;
-  double remesh_edge_length = 0, remesh_sharp_angle = 60;
+  double remesh_edge_length = 0, remesh_edge_factor = 1, remesh_sharp_angle = 60;
 };
 
 int run_mesh(const MeshCliOptions& o) {
@@ -50,7 +50,7 @@ int run_mesh(const MeshCliOptions& o) {
   po.refine_slivers = o.sliver_refinement == "on";
   po.keep_cells = true;
   po.boundary_aware = o.boundary_aware;
-  if (o.remesh) po.remesh = bounded::RemeshOptions{o.remesh_edge_length, o.remesh_sharp_angle};
+  if (o.remesh) po.remesh = bounded::RemeshOptions{o.remesh_edge_length, o.remesh_sharp_angle, o.remesh_edge_factor};
   if (!o.quiet) po.progress = [](const std::string& s) { std::cerr << "mesh: " << s << "\n"; };
   const PipelineResult r = studies::mesh_pipeline(o.surface, po);
   const nlohmann::json j = studies::mesh_report(o.surface, po, r);
@@ -101,7 +101,11 @@ void declare_options(CLI::App& sub, MeshCliOptions& o) {
                "not the surface as given: replace it first by CGAL's isotropic remeshing with its sharp edges kept "
                "(the report says so, and how far the remeshed surface lies from the input)");
   sub.add_option("--remesh-edge-length", o.remesh_edge_length,
-                 "--remesh: target edge length (0: the input's mean edge length)")
+                 "--remesh: target edge length (0: --remesh-edge-factor x the input's mean edge length)")
+      ->capture_default_str()
+      ->needs(remesh);
+  sub.add_option("--remesh-edge-factor", o.remesh_edge_factor,
+                 "--remesh: without --remesh-edge-length, the target is this times the input's mean edge length")
       ->capture_default_str()
       ->needs(remesh);
   sub.add_option("--remesh-sharp-angle", o.remesh_sharp_angle,

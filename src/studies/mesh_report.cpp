@@ -100,7 +100,7 @@ nlohmann::json remesh_json(const std::optional<bounded::RemeshReport>& r) {
   if (!r) return nullptr;
   return {{"input_vertices", r->input_vertices}, {"input_triangles", r->input_triangles},
           {"vertices", r->vertices}, {"triangles", r->triangles},
-          {"edge_length", r->edge_length}, {"sharp_angle_deg", r->sharp_angle},
+          {"edge_length", r->edge_length}, {"edge_factor", r->edge_factor}, {"sharp_angle_deg", r->sharp_angle},
           {"sharp_edges", r->sharp_edges}, {"corners", r->corners},
           {"max_distance", r->max_distance}, {"bbox_diagonal", r->bbox_diagonal},
           {"volume_change", r->volume_change}, {"seconds", r->seconds}};

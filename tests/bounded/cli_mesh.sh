@@ -87,4 +87,24 @@ ok = d['ok'] and d['parameters']['sliver_refinement'] == ('$v' == 'on') and d['s
 if '$v' == 'off': ok = ok and d['sliver_refinement']['passes'] == 1
 sys.exit(0 if ok else 1)"
 done
+# --remesh: reported as not the surface as given, the cube's 12 edges kept as sharp edges
+"$sk" mesh "$cube" --remesh --remesh-edge-length 0.25 --out "$tmp/remesh" --quiet --no-figure >/dev/null 2>&1
+check "--remesh: exit 0" [ $? -eq 0 ]
+check "--remesh: validated, reported with the input's and the remeshed counts" python3 -c "
+import json, sys
+d = json.load(open('$tmp/remesh/report.json'))
+r = d['remesh']
+ok = d['ok'] and r['input_vertices'] == 8 and r['sharp_edges'] == 12 and r['corners'] == 8
+ok = ok and r['vertices'] == d['B']['input_vertices'] and r['vertices'] > 8 and r['edge_length'] == 0.25
+ok = ok and abs(r['volume_change']) < 1e-12 and r['max_distance'] < 1e-12
+sys.exit(0 if ok else 1)"
+check "--remesh: the report says the surface is not the one given" grep -q "not the surface as given" "$tmp/remesh/table.md"
+check "without --remesh: remesh is null" python3 -c "
+import json, sys
+sys.exit(0 if json.load(open('$tmp/sr-on/report.json'))['remesh'] is None else 1)"
+expect_error "--remesh-edge-length without --remesh" "remesh" mesh "$cube" --remesh-edge-length 0.1 --out "$tmp/bad12"
+expect_error "negative remeshing edge length" "edge length must be" mesh "$cube" --remesh --remesh-edge-length -1 --out "$tmp/bad13"
+expect_error "remeshing sharp angle out of range" "sharp angle must be in" mesh "$cube" --remesh --remesh-sharp-angle 180 --out "$tmp/bad14"
+expect_error "remeshing edge factor not positive" "edge factor must be" mesh "$cube" --remesh --remesh-edge-factor 0 --out "$tmp/bad15"
+check "no output directory after a remeshing error" [ ! -e "$tmp/bad13" ]
 exit $fail
