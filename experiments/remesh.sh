@@ -67,7 +67,10 @@ default = {}
 for l in open(corpus):
     c = [x.strip() for x in l.split("|")]
     if len(c) > 11 and c[1] in names:
-        default[c[1]] = "failed: " + c[11][:60] if c[4] == "**failed**" else f"{c[9]} slivers (int / bd)"
+        if c[4] != "**failed**":
+            default[c[1]] = f"{c[9]} slivers (int / bd)"
+        else:
+            default[c[1]] = "failed: " + ("timeout" if c[11].startswith("timeout") else "protection" if ": protection: " in c[11] else c[11][:60])
 def f(x, d=2):
     return "–" if x is None else f"{x:.{d}f}"
 rows, counts = [], {"1": [0, 0, 0], "0.5": [0, 0, 0]}

@@ -30,7 +30,7 @@ if [ "$(git rev-parse --is-shallow-repository)" = true ]; then
   fi
 fi
 reports=(experiments/sigma0/*/sigma0.csv experiments/sigma0/*/report.md experiments/SIGMA0.md experiments/sigma0/POWER.md experiments/TABLES.md
-         experiments/EXUDE_VS_CGAL.md experiments/MESH_VS_CGAL.md experiments/CORPUS.md experiments/MEMORY.md experiments/SOAK.md proofs/EMPIRICAL.md proofs/TIGHTNESS.md paper-constants/README.md
+         experiments/EXUDE_VS_CGAL.md experiments/MESH_VS_CGAL.md experiments/CORPUS.md experiments/REMESH.md experiments/MEMORY.md experiments/SOAK.md proofs/EMPIRICAL.md proofs/TIGHTNESS.md paper-constants/README.md
          paper-constants/ERRATA.md)
 stale=0
 stamped=0
