@@ -267,7 +267,7 @@ PipelineResult run_pipeline(const Surface& input, const PipelineOptions& o) {
     }
   }
   say(r.protection.summary());
-  if (r.protection.unprotected > 0) throw SurfaceError(r.protection.summary());
+  if (r.protection.unprotected > 0) throw ProtectionError(r.protection.summary());
   r.seconds_B = since(t0);
   // R and X; with refine_slivers, where X leaves slivers the boundary is split or interior
   // points are added, and R and X run again, keeping R's sinks outside every new protecting

@@ -151,8 +151,8 @@ void evaluate_exudation_stage(ExudationStage& x, const EquatorSpheres& spheres, 
                               const PipelineOptions& options);
 
 /// Runs B -> I -> R -> X on a checked surface (remeshed first with options.remesh).  Throws
-/// SurfaceError when the boundary cannot be protected (the report says what is left) or the
-/// remeshing gives an invalid surface.
+/// ProtectionError when the boundary cannot be protected (the report says what is left), and
+/// SurfaceError when the remeshing gives an invalid surface.
 PipelineResult run_pipeline(const Surface& input, const PipelineOptions& options);
 
 /// Statistics of a bounded mesh, interior and next-to-the-boundary apart.

@@ -24,6 +24,12 @@ struct SurfaceError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// A checked surface whose boundary protection did not succeed (bounded/pipeline.hpp,
+/// run_pipeline); the message is the protection report's summary.
+struct ProtectionError : SurfaceError {
+  using SurfaceError::SurfaceError;
+};
+
 struct Surface {
   std::vector<Vec3<double>> points;
   std::vector<Triangle> triangles;  ///< oriented outward (counter-clockwise seen from outside)

@@ -76,6 +76,11 @@ std::string figure(const PipelineResult& r) {
 bounded::PipelineResult mesh_pipeline(const std::string& surface, const bounded::PipelineOptions& options) {
   try {
     return bounded::run_pipeline(bounded::read_surface(surface), options);
+  } catch (const bounded::ProtectionError& e) {
+    // The alternative a user has today (issue 16; experiments/REMESH.md), when not taken yet.
+    throw io::InputError(surface + ": " + e.what() +
+                         (options.remesh ? std::string()
+                                         : "; `--remesh` (an isotropic remeshing: not the surface as given) may protect it"));
   } catch (const bounded::SurfaceError& e) {
     throw io::InputError(surface + ": " + e.what());
   }

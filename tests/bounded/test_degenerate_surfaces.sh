@@ -67,6 +67,7 @@ for s in ulp_from_plane:bisection needles:refinement caps:refinement; do
     check "$s, bisection alone: one line naming the cap: $(head -c 200 "$tmp/$s-b.err")" \
       sh -c "[ \$(wc -l <'$tmp/$s-b.err') -eq 1 ] && grep -q 'split cap reached' '$tmp/$s-b.err'"
     check "$s, bisection alone: no X.mesh" test ! -e "$tmp/$s-b/X.mesh"
+    check "$s, bisection alone: the error names the alternative, --remesh" grep -q -- '`--remesh`' "$tmp/$s-b.err"
   fi
 done
 exit $fail
