@@ -106,7 +106,8 @@ endif()
 add_library(sliverkit_core INTERFACE)
 target_link_libraries(sliverkit_core INTERFACE sliverkit_studies)
 # CGAL's heavy headers stay in few translation units (src/triangulation/periodic_triangulation.cpp,
-# src/bounded/surface.cpp (readers, Polygon_mesh_processing), src/bounded/delaunay.cpp,
+# src/bounded/surface.cpp (readers, Polygon_mesh_processing), src/bounded/remesh.cpp (isotropic
+# remeshing, with experiments/make_datasets.cpp: src/bounded/remesh_features.hpp), src/bounded/delaunay.cpp,
 # the test oracles, experiments/bench_cgal_exude.cpp); linking CGAL costs nothing elsewhere.
 # The revision header: for the studies and the command that print it.
 target_include_directories(sliverkit_studies PUBLIC ${SLIVERKIT_GENERATED_DIR})

@@ -115,6 +115,8 @@ Surface remesh(const Surface& input, const RemeshOptions& o, RemeshReport& r) {
   r.edge_length = o.edge_length > 0 ? o.edge_length : o.edge_factor * mean_edge_length(input);
   r.sharp_angle = o.sharp_angle;
   r.edge_factor = o.edge_length > 0 ? 0 : o.edge_factor;
+  r.iterations = o.iterations;
+  r.relaxation_steps = o.relaxation_steps;
   const SM before = mesh_of(input);
   SM after = before;
   const FeatureCounts kept =

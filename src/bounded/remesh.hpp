@@ -25,6 +25,7 @@ struct RemeshReport {
   double edge_length = 0;   ///< the target used
   double sharp_angle = 0;
   double edge_factor = 0;   ///< the factor of the mean edge length when no edge length was given (0: it was given)
+  unsigned iterations = 0, relaxation_steps = 0;  ///< CGAL's parameters, as used
   size_t sharp_edges = 0;   ///< input edges kept as feature polylines
   size_t corners = 0;       ///< their fixed vertices (ends and branchings of the polylines)
   /// The largest distance from a vertex or a triangle's centroid of either surface to the

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// The only translation unit with CGAL's surface readers and Polygon_mesh_processing.
+// The only translation unit with CGAL's surface readers and Polygon_mesh_processing's checks
+// (the isotropic remeshing of `mesh --remesh` is in remesh.cpp).
 #include "bounded/surface.hpp"
 #include "io/parse_number.hpp"
 

@@ -108,7 +108,8 @@ nlohmann::json remesh_json(const std::optional<bounded::RemeshReport>& r) {
           {"edge_length", r->edge_length}, {"edge_factor", r->edge_factor}, {"sharp_angle_deg", r->sharp_angle},
           {"sharp_edges", r->sharp_edges}, {"corners", r->corners},
           {"max_distance", r->max_distance}, {"bbox_diagonal", r->bbox_diagonal},
-          {"volume_change", r->volume_change}, {"seconds", r->seconds}};
+          {"volume_change", r->volume_change}, {"iterations", r->iterations},
+          {"relaxation_steps", r->relaxation_steps}, {"seconds", r->seconds}};
 }
 }  // namespace
 

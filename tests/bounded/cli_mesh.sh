@@ -97,6 +97,7 @@ r = d['remesh']
 ok = d['ok'] and r['input_vertices'] == 8 and r['sharp_edges'] == 12 and r['corners'] == 8
 ok = ok and r['vertices'] == d['B']['input_vertices'] and r['vertices'] > 8 and r['edge_length'] == 0.25
 ok = ok and abs(r['volume_change']) < 1e-12 and r['max_distance'] < 1e-12
+ok = ok and r['iterations'] == 10 and r['relaxation_steps'] == 3 and r['edge_factor'] == 0
 sys.exit(0 if ok else 1)"
 check "--remesh: the report says the surface is not the one given" grep -q "not the surface as given" "$tmp/remesh/table.md"
 check "without --remesh: remesh is null" python3 -c "
