@@ -9,6 +9,8 @@
 #include "bounded/surfaces.hpp"
 #include "support/seed.hpp"
 
+#include <rapidcheck/catch.h>
+
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -47,6 +49,23 @@ TEST_CASE("bounded: remeshing a box keeps its 12 edges, 8 corners and its volume
     }
   CHECK(lo >= 0.2 * 0.4);
   CHECK(hi <= 0.2 * 1.6);  // CGAL splits edges longer than 4/3 of the target (relaxation moves them a little)
+}
+
+TEST_CASE("bounded: remeshing any box keeps its corners, its faces and its volume (RapidCheck)", "[bounded][rapidcheck]") {
+  rc::prop("box a x b x c (dyadic) at an edge length from a tenth to the whole of its shortest side", [] {
+    const double a = *rc::gen::inRange(2, 17) / 8.0, b = *rc::gen::inRange(2, 17) / 8.0, c = *rc::gen::inRange(2, 17) / 8.0;
+    const double h = std::min({a, b, c}) * *rc::gen::inRange(1, 11) / 10.0;
+    const Surface box = bounded::check_surface(testing::box(a, b, c));
+    RemeshReport rep;
+    const Surface s = bounded::remesh(box, RemeshOptions{h}, rep);
+    RC_LOG() << rep.summary() << "\n";
+    RC_ASSERT(rep.sharp_edges == 12u);
+    RC_ASSERT(rep.corners == 8u);
+    for (const auto& p : box.points) RC_ASSERT(std::count(s.points.begin(), s.points.end(), p) == 1);
+    RC_ASSERT(testing::largest_distance(box, s) <= 1e-12);
+    const double v0 = bounded::six_volume(box).get_d(), v1 = bounded::six_volume(s).get_d();
+    RC_ASSERT(std::abs(v1 - v0) <= 1e-12 * v0);
+  });
 }
 
 TEST_CASE("bounded: remeshing a jittered torus stays on it and is deterministic", "[bounded]") {
