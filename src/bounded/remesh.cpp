@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "bounded/remesh.hpp"
 #include "bounded/remesh_features.hpp"
+#include "resources/memory_budget.hpp"
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
@@ -117,6 +118,17 @@ Surface remesh(const Surface& input, const RemeshOptions& o, RemeshReport& r) {
   r.edge_factor = o.edge_length > 0 ? 0 : o.edge_factor;
   r.iterations = o.iterations;
   r.relaxation_steps = o.relaxation_steps;
+  // The remeshed surface's size from the input's area (isotropic triangles of edge h cover
+  // sqrt(3)/4 h^2 each, with half as many vertices as triangles), checked against the memory
+  // budget before CGAL allocates it: a tiny edge length is an error, not an exhausted machine.
+  double area = 0;
+  for (const auto& t : input.triangles) {
+    const auto n = cross(input.points[t[1]] - input.points[t[0]], input.points[t[2]] - input.points[t[0]]);
+    area += std::sqrt(squared_norm(n)) / 2;
+  }
+  const double expected = 2 * area / (std::sqrt(3.0) * r.edge_length * r.edge_length);
+  resources::check_memory("the remeshed surface, estimated from its area",
+                          static_cast<size_t>(std::min(expected, 1e15)), resources::PeakPerVertex::bounded_mesh);
   const SM before = mesh_of(input);
   SM after = before;
   const FeatureCounts kept =

@@ -107,5 +107,9 @@ expect_error "--remesh-edge-length without --remesh" "remesh" mesh "$cube" --rem
 expect_error "negative remeshing edge length" "edge length must be" mesh "$cube" --remesh --remesh-edge-length -1 --out "$tmp/bad13"
 expect_error "remeshing sharp angle out of range" "sharp angle must be in" mesh "$cube" --remesh --remesh-sharp-angle 180 --out "$tmp/bad14"
 expect_error "remeshing edge factor not positive" "edge factor must be" mesh "$cube" --remesh --remesh-edge-factor 0 --out "$tmp/bad15"
+"$sk" mesh "$cube" --remesh --remesh-edge-length 1e-7 --memory-budget 1G --out "$tmp/bad16" >"$tmp/out" 2>"$tmp/err"
+rc=$?
+check "a remeshing too fine for the memory budget: exit 4 before it runs (not $rc), one line naming it" \
+  sh -c "[ $rc -eq 4 ] && [ \$(wc -l <'$tmp/err') -eq 1 ] && grep -q 'the remeshed surface, estimated from its area' '$tmp/err'"
 check "no output directory after a remeshing error" [ ! -e "$tmp/bad13" ]
 exit $fail
