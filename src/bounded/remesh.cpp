@@ -103,7 +103,7 @@ std::string RemeshReport::summary() const {
 
 Surface remesh(const Surface& input, const RemeshOptions& o, RemeshReport& r) {
   if (!std::isfinite(o.edge_length) || o.edge_length < 0)
-    throw SurfaceError("remeshing: the edge length must be a finite number >= 0 (0: the input's mean edge length)");
+    throw SurfaceError("remeshing: the edge length must be a finite number >= 0 (0: the edge factor times the input's mean edge length)");
   if (!std::isfinite(o.edge_factor) || o.edge_factor <= 0)
     throw SurfaceError("remeshing: the edge factor must be a finite number > 0");
   if (!std::isfinite(o.sharp_angle) || o.sharp_angle < 0 || o.sharp_angle >= 180)
